@@ -355,7 +355,7 @@ ActorStats Actor::Run() {
   m.queue.Close();
   writer_thread.join();
   const int64_t left_ns = std::max<int64_t>(0, m.flush_deadline_ns.load() - SteadyNs());
-  if (!status::AcknowledgedWithin(m.writer, std::chrono::milliseconds(left_ns / 1'000'000))) {
+  if (!m.writer.WaitForAcknowledgments(std::chrono::milliseconds(left_ns / 1'000'000))) {
     spdlog::warn("actor {}: not every segment was acknowledged within flush_timeout_s", a.id);
   }
   ActorStats stats;

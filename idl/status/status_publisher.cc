@@ -187,7 +187,7 @@ void StatusPublisher::Loop() {
       common::WarnOnce("status.write_blocked",
                        "status: a monitor did not take a status in time; it was skipped");
     }
-    if (final) AcknowledgedWithin(writer_, options_.stop_ack_timeout);
+    if (final) writer_.WaitForAcknowledgments(options_.stop_ack_timeout);
     lock.lock();
     ++published_;
     served_ = covers;

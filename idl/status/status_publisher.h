@@ -25,7 +25,6 @@
 #include <utility>
 #include <vector>
 
-#include "common/log.h"
 #include "common/metrics.h"
 #include "idl/messages.h"
 #include "idl/transport/transport.h"
@@ -51,20 +50,6 @@ void SetRejections(common::MetricsRegistry& registry, const transport::Rejection
 // The status metric name of a registry snapshot entry ("flam_rejected.wrong_shape" ->
 // "rejected.wrong_shape"); names without the prefix are kept as they are.
 std::string StatusMetricName(std::string_view snapshot_name);
-
-// Writer::WaitForAcknowledgments for the end of a process: a failing DDS call counts as "not
-// acknowledged in time" (logged once) instead of an exception. Fast DDS 2.9's
-// wait_for_acknowledgments answers RETCODE_ERROR, not RETCODE_TIMEOUT, when the time runs out, and
-// the transport turns that into a TransportError.
-template <class T>
-bool AcknowledgedWithin(const transport::Writer<T>& writer, std::chrono::milliseconds timeout) {
-  try {
-    return writer.WaitForAcknowledgments(timeout);
-  } catch (const transport::TransportError& e) {
-    common::WarnOnce(std::string("status.acks.") + e.what(), e.what());
-    return false;
-  }
-}
 
 struct StatusOptions {
   std::string role;  // msg::status::kRole*

@@ -123,6 +123,12 @@ void ValidateTransportConfig(const TransportConfig& config) {
         "discovered; set transport.peers (e.g. [127.0.0.1]), transport.multicast=true or "
         "transport.discovery_server");
   }
+  if (config.announce_ms >= config.lease_ms) {
+    throw TransportError(fmt::format(
+        "transport.announce_ms {} must be below transport.lease_ms {} (peers would drop this "
+        "process between two announcements)",
+        config.announce_ms, config.lease_ms));
+  }
   if (!config.discovery_server.empty()) {
     if (vendor != Vendor::kFastDds) {
       throw TransportError(fmt::format(

@@ -18,7 +18,12 @@ namespace flam::transport {
 //    (...ThousandFullSizeSegmentsArriveCompleteAndInOrder).
 // Transient-local also closes the cross-vendor start-up window in which volatile samples written
 // right after matching are skipped (DDS.md §1). The price: while a reader that crashed is still
-// matched (until its lease expires: 20 s Fast DDS, 10 s Cyclone), writers block on it.
+// matched (until its participant lease expires: TransportConfig::lease_ms, 6 s by default instead
+// of the vendors' 20 s Fast DDS / 10 s Cyclone), writers block on it.
+// Same-process caveat: a keep-all reader at its resource limit in the SAME process as a Fast DDS
+// writer makes the writer neither block nor deliver (intra-process delivery bypasses the flow
+// control); the project's processes are separate, and tests put writer and reader in separate
+// processes for these checks.
 TopicSpec SegmentsTopic() {
   TopicSpec spec;
   spec.name = std::string(kSegmentsTopic);

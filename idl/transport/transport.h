@@ -57,6 +57,12 @@ struct TransportConfig {
   int socket_buffer_bytes = 4 << 20;
   // Reliable writers' heartbeat period (Fast DDS's 3 s default stalls repair; DDS.md §2).
   int heartbeat_ms = 50;
+  // Participant liveliness: peers drop this participant (and unblock writers waiting for its
+  // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself
+  // every announce_ms. The vendors' defaults (20 s / 3 s Fast DDS, 10 s / 8 s Cyclone) left the
+  // actors blocked for 10-20 s by a reward service that was killed.
+  int lease_ms = 6000;
+  int announce_ms = 2000;
 
   template <class V>
   void Visit(V& v) {
@@ -74,6 +80,13 @@ struct TransportConfig {
             common::Range<int>{1 << 16, 1 << 28});
     v.Field("heartbeat_ms", heartbeat_ms, "reliable writer heartbeat period in ms",
             common::Range<int>{5, 3000});
+    v.Field("lease_ms", lease_ms,
+            "participant lease: peers forget this process after this long without hearing from "
+            "it (ms)",
+            common::Range<int>{1000, 3'600'000});
+    v.Field("announce_ms", announce_ms,
+            "participant announcement period (ms); must be below lease_ms",
+            common::Range<int>{100, 600'000});
   }
 };
 

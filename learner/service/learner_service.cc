@@ -575,7 +575,7 @@ LearnerStats LearnerService::Run() {
     m.weights_cv.notify_all();
   }
   weights_thread.join();
-  status::AcknowledgedWithin(m.weights_writer, kFinalAckTimeout);
+  m.weights_writer.WaitForAcknowledgments(kFinalAckTimeout);
   m.log->WriteCurve();
   LearnerStats stats = m.Snapshot();
   spdlog::info(

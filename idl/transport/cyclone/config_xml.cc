@@ -50,6 +50,8 @@ std::string MakeConfigXml(const TransportConfig& config, const ConfigXmlOptions&
       "<ParticipantIndex>auto</ParticipantIndex>"
       "<MaxAutoParticipantIndex>{max_index}</MaxAutoParticipantIndex>"
       "<Peers>{peers}</Peers>"
+      "<LeaseDuration>{lease_ms}ms</LeaseDuration>"
+      "<SPDPInterval>{announce_ms}ms</SPDPInterval>"
       "</Discovery>"
       "<Internal>"
       "{rcvbuf}{sndbuf}"
@@ -60,6 +62,7 @@ std::string MakeConfigXml(const TransportConfig& config, const ConfigXmlOptions&
       fmt::arg("nic", nic), fmt::arg("multicast", config.multicast ? "true" : "false"),
       fmt::arg("max_message", kMaxMessageSize), fmt::arg("fragment", kFragmentSize),
       fmt::arg("max_index", config.max_participants_per_host - 1), fmt::arg("peers", peers),
+      fmt::arg("lease_ms", config.lease_ms), fmt::arg("announce_ms", config.announce_ms),
       fmt::arg("rcvbuf", BufferSizeElement("SocketReceiveBufferSize", config.socket_buffer_bytes,
                                            options.rmem_max)),
       fmt::arg("sndbuf", BufferSizeElement("SocketSendBufferSize", config.socket_buffer_bytes,

@@ -133,11 +133,10 @@ class FastDdsWriter final : public WriterImpl<T>, private dds::DataWriterListene
     return matched_.WaitAtLeast(n, deadline);
   }
   bool WaitForAcknowledgments(std::chrono::milliseconds timeout) const override {
+    // Fast DDS 2.9 answers RETCODE_ERROR, not RETCODE_TIMEOUT, when the acknowledgments did not
+    // come in time (measured), so any failure here means "not acknowledged yet".
     const ReturnCode_t rc = writer_->wait_for_acknowledgments(ToDuration(timeout));
-    if (rc == ReturnCode_t::RETCODE_OK) return true;
-    if (rc == ReturnCode_t::RETCODE_TIMEOUT) return false;
-    throw TransportError(fmt::format("Fast DDS: wait_for_acknowledgments on {} failed: {}",
-                                     topic_name_, ReturnCodeName(rc)));
+    return rc == ReturnCode_t::RETCODE_OK;
   }
 
  private:

@@ -22,6 +22,10 @@ rtps::Locator_t UdpLocator(const std::string& ip, uint32_t port) {
   return locator;
 }
 
+eprosima::fastrtps::Duration_t MillisecondsDuration(int ms) {
+  return {ms / 1000, static_cast<uint32_t>(ms % 1000) * 1'000'000U};
+}
+
 // SPDP multicast address and port of a domain (RTPS: 239.255.0.1, 7400 + 250 * domain).
 rtps::Locator_t SpdpMulticastLocator(int domain) {
   return UdpLocator("239.255.0.1", static_cast<uint32_t>(7400 + 250 * domain));
@@ -56,6 +60,10 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
   builtin.typelookup_config.use_server = false;
   builtin.readerHistoryMemoryPolicy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   builtin.writerHistoryMemoryPolicy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Participant liveliness (TransportConfig::lease_ms): a killed peer is forgotten after the lease.
+  builtin.discovery_config.leaseDuration = MillisecondsDuration(config.lease_ms);
+  builtin.discovery_config.leaseDuration_announcementperiod =
+      MillisecondsDuration(config.announce_ms);
 
   if (!config.discovery_server.empty()) {
     const ServerAddress server =

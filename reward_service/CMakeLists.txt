@@ -33,7 +33,7 @@ flam_executable(flam-prior-train SOURCES apps/prior_train_main.cc DEPS flam_rewa
 
 # The labelling service needs the transport; without DDS flam-reward only scores files offline.
 if(TARGET flam_transport)
-  flam_library(flam_reward_service SOURCES service/reward_service.cc DEPS flam_reward flam_transport)
+  flam_library(flam_reward_service SOURCES service/reward_service.cc DEPS flam_reward flam_transport flam_status)
   flam_executable(flam-reward SOURCES apps/reward_main.cc DEPS flam_reward_service)
   target_compile_definitions(flam-reward PRIVATE FLAM_REWARD_WITH_DDS=1)
 else()

@@ -1,29 +1,35 @@
 // flam-reward: the stabilizing-reward service (DDS), or offline scoring of one file.
-//   flam-reward --run R [--shard i/M] [--workers N]          label flam/segments -> flam/labelled
+//   flam-reward --run R [--shard i/M] [--workers N] [--config FILE] [--set reward.k=v]
+//       label flam/segments -> flam/labelled (config: the `reward` section of the run file)
 //   flam-reward --score clip.bvh|segment.csv [--out PREFIX]    per-frame R_S as CSV + PNG
 #include <iostream>
 
 #include "common/cli.h"
 #include "common/config.h"
 #include "common/log.h"
+#include "common/run_config.h"
 #include "reward_service/reward/score_file.h"
+#include "reward_service/reward/segment_labeler.h"
+#include "reward_service/service/reward_config.h"
 #if FLAM_REWARD_WITH_DDS
 #include "reward_service/service/reward_service.h"
 #endif
 
 namespace {
 
+#if !FLAM_REWARD_WITH_DDS
+// Without the transport only --score exists; it reads the same `run` and `reward` sections.
 struct ScoreConfig {
-  flam::reward::PriorOptions prior;
-  flam::reward::RewardConfig reward;
-  uint64_t seed = 0;
+  flam::common::RunSection run;
+  flam::reward::RewardSection reward;
   template <class V>
   void Visit(V& v) {
-    v.Section("prior", prior);
+    v.Section("run", run);
     v.Section("reward", reward);
-    v.Field("seed", seed, "base seed of the prior's noise");
+    for (const char* other : {"transport", "actor", "learner", "launch"}) v.Ignore(other);
   }
 };
+#endif
 
 }  // namespace
 
@@ -35,43 +41,45 @@ int main(int argc, char** argv) {
   int workers = 0;
   app.add_option("--score", score, "score this .bvh/.amc clip or .csv segment file and exit");
   app.add_option("--out", out, "output prefix for --score (default: the input without extension)");
-  app.add_option("--prior", prior_file, "motion prior model file (default: the project's)");
-  app.add_option("--torchscript", torchscript, "external TorchScript denoiser");
-  app.add_option("--shard", shard, "i/M: label only segments with actor_id % M == i");
-  app.add_option("--workers", workers, "labelling threads");
+  app.add_option("--prior", prior_file,
+                 "motion prior model file (default: the project's; = --set reward.prior.model_file)");
+  app.add_option("--torchscript", torchscript,
+                 "external TorchScript denoiser (= --set reward.prior.torchscript)");
+  app.add_option("--shard", shard,
+                 "i/M: label only segments with actor_id % M == i (= --set reward.shard)");
+  app.add_option("--workers", workers, "labelling threads (= --set reward.workers)")
+      ->check(CLI::Range(1, 64));
   return flam::common::RunProcess("flam-reward", argc, argv, app, flags, [&]() -> int {
     auto overrides = flags.AllOverrides();
-    if (!prior_file.empty()) overrides.push_back("prior.model_file=" + prior_file);
-    if (!torchscript.empty()) overrides.push_back("prior.torchscript=" + torchscript);
+    if (!prior_file.empty()) overrides.push_back("reward.prior.model_file=" + prior_file);
+    if (!torchscript.empty()) overrides.push_back("reward.prior.torchscript=" + torchscript);
+    if (!shard.empty()) overrides.push_back("reward.shard=" + shard);
+    if (workers > 0) overrides.push_back("reward.workers=" + std::to_string(workers));
+#if FLAM_REWARD_WITH_DDS
+    flam::reward::RewardProcessConfig config;
+#else
+    ScoreConfig config;
+#endif
+    flam::common::LoadConfig(config, flags.config_path, overrides);
+    if (flags.print_config) {
+      std::cout << flam::common::DumpConfig(config, true);
+      return 0;
+    }
     if (!score.empty()) {
-      ScoreConfig config;
-      flam::common::LoadConfig(config, flags.config_path, overrides);
-      if (flags.print_config) {
-        std::cout << flam::common::DumpConfig(config, true);
-        return 0;
-      }
       flam::reward::SetTorchThreads(1);
-      auto prior = flam::reward::MotionPrior::Load(config.prior);
-      flam::reward::SegmentLabeler labeler(*prior, config.reward);
+      auto prior = flam::reward::MotionPrior::Load(config.reward.prior);
+      flam::reward::SegmentLabeler labeler(*prior, config.reward.equations);
       const std::filesystem::path input(score);
       const std::filesystem::path prefix =
           out.empty() ? input.parent_path() / input.stem() : std::filesystem::path(out);
-      const auto result = flam::reward::ScoreFile(input, prefix, labeler, config.seed);
+      const auto result = flam::reward::ScoreFile(input, prefix, labeler, config.run.seed);
       spdlog::info("{}: {} frames, R_S > 0 on {:.1f}% of them (prior {}); wrote {} and {}", score,
                    result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
                    result.csv.string(), result.png.string());
       return 0;
     }
 #if FLAM_REWARD_WITH_DDS
-    flam::reward::ServiceConfig config;
-    if (!shard.empty()) overrides.push_back("shard=" + shard);
-    if (workers > 0) overrides.push_back("workers=" + std::to_string(workers));
-    flam::common::LoadConfig(config, flags.config_path, overrides);
-    if (flags.print_config) {
-      std::cout << flam::common::DumpConfig(config, true);
-      return 0;
-    }
-    return flam::reward::RunRewardService(config);
+    return flam::reward::RunRewardService(config, flags.metrics_port, flags.metrics_bind);
 #else
     throw std::runtime_error("this build has no DDS (FLAM_WITH_DDS=OFF): only --score is available");
 #endif

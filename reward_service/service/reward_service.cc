@@ -1,21 +1,23 @@
 #include "reward_service/service/reward_service.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include "common/log.h"
+#include "common/metrics.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
+#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "reward_service/reward/segment_labeler.h"
 
 namespace flam::reward {
+namespace names = msg::status;
 
 Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
@@ -29,30 +31,42 @@ Shard ParseShard(const std::string& text) {
     s.count = static_cast<uint32_t>(std::stoul(b, &used));
     if (used != b.size()) throw std::invalid_argument(b);
   } catch (const std::exception&) {
-    throw common::ConfigError("config key 'shard': value '" + text + "' is not of the form i/M");
+    throw common::ConfigError("config key 'reward.shard': value '" + text +
+                              "' is not of the form i/M");
   }
   if (s.count == 0 || s.index >= s.count) {
-    throw common::ConfigError("config key 'shard': value '" + text + "' needs 0 <= i < M");
+    throw common::ConfigError("config key 'reward.shard': value '" + text + "' needs 0 <= i < M");
   }
   return s;
 }
 
-uint64_t SegmentSeed(uint64_t base, uint32_t actor_id, uint64_t episode_id,
+uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
                      uint32_t segment_index) {
-  return common::DeriveSeed(base, {actor_id, episode_id, segment_index});
+  return common::DeriveSeed(run_seed, {actor_id, episode_id, segment_index});
 }
 
 namespace {
 
-// Batches waiting for a worker. Closed at shutdown; workers drain what is queued.
+using Clock = std::chrono::steady_clock;
+
+int64_t SteadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+// Batches waiting for one worker, at most `capacity`. Closed at shutdown; the worker drains what is
+// queued. Thread-safe.
 class BatchQueue {
  public:
+  explicit BatchQueue(size_t capacity) : capacity_(capacity) {}
+
+  // Appends without waiting (the producer checked HasRoom first; it is the only producer).
   void Push(std::vector<msg::TrajectorySegment> batch) {
     {
       std::lock_guard lock(mu_);
       q_.push_back(std::move(batch));
     }
-    cv_.notify_one();
+    cv_.notify_all();
   }
   bool Pop(std::vector<msg::TrajectorySegment>& out) {
     std::unique_lock lock(mu_);
@@ -60,7 +74,15 @@ class BatchQueue {
     if (q_.empty()) return false;
     out = std::move(q_.front());
     q_.pop_front();
+    cv_.notify_all();
     return true;
+  }
+  // Waits until a batch fits, up to `deadline` or shutdown; true if it fits.
+  bool WaitForRoom(Clock::time_point deadline) {
+    std::unique_lock lock(mu_);
+    cv_.wait_until(lock, deadline,
+                   [&] { return q_.size() < capacity_ || common::ShutdownRequested(); });
+    return q_.size() < capacity_;
   }
   void Close() {
     {
@@ -69,16 +91,24 @@ class BatchQueue {
     }
     cv_.notify_all();
   }
-  size_t Depth() {
+  // Wakes waiters (shutdown callback).
+  void Wake() {
     std::lock_guard lock(mu_);
-    return q_.size();
+    cv_.notify_all();
+  }
+  size_t Segments() {
+    std::lock_guard lock(mu_);
+    size_t n = 0;
+    for (const auto& b : q_) n += b.size();
+    return n;
   }
 
  private:
+  const size_t capacity_;
   std::mutex mu_;
   std::condition_variable cv_;
-  std::deque<std::vector<msg::TrajectorySegment>> q_;
-  bool closed_ = false;
+  std::deque<std::vector<msg::TrajectorySegment>> q_;  // guarded by mu_
+  bool closed_ = false;                                // guarded by mu_
 };
 
 msg::LabelledSegment MakeLabelled(msg::TrajectorySegment& s, const SegmentLabels& l,
@@ -108,150 +138,241 @@ msg::LabelledSegment MakeLabelled(msg::TrajectorySegment& s, const SegmentLabels
   return o;
 }
 
-}  // namespace
+struct Service {
+  Service(const RewardProcessConfig& config, std::shared_ptr<transport::Participant> p,
+          common::MetricsRegistry& r);
 
-int RunRewardService(const ServiceConfig& c) {
-  const Shard shard = ParseShard(c.shard);
-  SetTorchThreads(1);
-  // Every worker loads its own prior (threads own their state); load one now to fail early.
-  auto first_prior = MotionPrior::Load(c.prior);
-  const std::string version = first_prior->version();
-  spdlog::info("prior {} ({} parameters, {} DDIM steps); shard {}/{}; {} worker(s)", version,
-               first_prior->parameter_count(), first_prior->sample_steps(), shard.index,
-               shard.count, c.workers);
+  void WorkerLoop(int w);
+  void Publish(msg::LabelledSegment& out);
+  void TakeLoop();
+  void Collect();
 
-  auto participant = transport::Participant::Create(c.transport);
-  transport::Reader<msg::TrajectorySegment> reader(participant);
-  transport::Writer<msg::LabelledSegment> writer(participant);
-  transport::Writer<msg::ProcessStatus> status_writer(participant);
-  std::mutex writer_mu;  // guards `writer` (one thread at a time)
-  transport::RejectionCounter app_rejections(std::string(transport::kSegmentsTopic));
-
-  BatchQueue queue;
-  std::atomic<int64_t> labelled{0}, segments_in{0}, rewarded_frames{0}, frames{0};
-  std::atomic<double> label_ms{0};
-  std::atomic<bool> stop_taking{false};
-  std::vector<std::thread> workers;
+  const RewardProcessConfig& cfg;
+  const RewardSection& c;
+  const Shard shard;
+  std::shared_ptr<transport::Participant> participant;
+  common::MetricsRegistry& registry;
   std::vector<std::unique_ptr<MotionPrior>> priors;
-  priors.push_back(std::move(first_prior));
-  for (int w = 1; w < c.workers; ++w) priors.push_back(MotionPrior::Load(c.prior));
+  std::string version;
+
+  common::Counter& segments_in;
+  common::Counter& segments_labelled;
+  common::Counter& other_shard;
+  common::Counter& labelled_blocked;
+  common::Counter& segments_dropped;
+  common::Gauge& queue_depth;
+  common::Gauge& label_ms;
+  common::Gauge& stab_share;
+
+  transport::Reader<msg::TrajectorySegment> reader;
+  transport::Writer<msg::LabelledSegment> writer;
+  std::mutex writer_mu;  // guards `writer` (one thread at a time)
+  transport::RejectionCounter app_rejections{std::string(transport::kSegmentsTopic)};
+  std::vector<std::unique_ptr<BatchQueue>> queues;  // one per worker
+  std::atomic<int64_t> flush_deadline_ns{std::numeric_limits<int64_t>::max()};
+  std::atomic<int64_t> rewarded_frames{0}, frames{0};
+  std::atomic<bool> enough{false};  // max_segments labelled
+};
+
+Service::Service(const RewardProcessConfig& config, std::shared_ptr<transport::Participant> p,
+                 common::MetricsRegistry& r)
+    : cfg(config),
+      c(config.reward),
+      shard(ParseShard(config.reward.shard)),
+      participant(std::move(p)),
+      registry(r),
+      segments_in(status::StatusCounter(r, names::kSegmentsIn, "segments of this shard received")),
+      segments_labelled(status::StatusCounter(r, names::kSegmentsLabelled,
+                                              "labelled segments published")),
+      other_shard(status::StatusCounter(r, "segments_other_shard",
+                                        "segments of actors another shard labels")),
+      labelled_blocked(status::StatusCounter(
+          r, "labelled_blocked", "labelled writes retried after back-pressure from the learner")),
+      segments_dropped(status::StatusCounter(
+          r, "segments_dropped", "labelled segments given up at shutdown (flush timeout)")),
+      queue_depth(status::StatusGauge(r, names::kQueueDepth, "segments waiting for a worker")),
+      label_ms(status::StatusGauge(r, names::kLabelMsPerSegment,
+                                   "labelling time per segment of the newest batch (ms)")),
+      stab_share(status::StatusGauge(r, names::kMeanStabShare,
+                                     "fraction of labelled frames with R_S > 0")),
+      reader(participant),
+      writer(participant) {
   for (int w = 0; w < c.workers; ++w) {
-    workers.emplace_back([&, w] {
-      SegmentLabeler labeler(*priors[w], c.reward);
-      std::vector<msg::TrajectorySegment> batch;
-      std::vector<SegmentRequest> requests;
-      std::vector<SegmentLabels> labels;
-      std::vector<TaskRewardParams> params;
-      while (queue.Pop(batch)) {
-        const auto t0 = std::chrono::steady_clock::now();
-        requests.clear();
-        params.resize(batch.size());
-        for (size_t i = 0; i < batch.size(); ++i) {
-          auto& s = batch[i];
-          LookupTask(c.reward, s.header().task_id().to_string(), params[i]);
-          requests.push_back({std::span<const float>(s.pose()),
-                              std::span<const float>(s.task_reward()),
-                              static_cast<int>(s.n_steps()), params[i],
-                              SegmentSeed(c.seed, s.actor_id(), s.header().episode_id(),
-                                          s.header().segment_index())});
-        }
-        labeler.Label(requests, labels);
-        const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-        label_ms = ms / static_cast<double>(batch.size());
-        for (size_t i = 0; i < batch.size(); ++i) {
-          for (float r : labels[i].stab_reward) rewarded_frames += r > 0;
-          frames += static_cast<int64_t>(labels[i].stab_reward.size());
-          auto out = MakeLabelled(batch[i], labels[i], params[i], version);
-          std::lock_guard lock(writer_mu);
-          if (!writer.Write(out)) {
-            common::WarnOnce("labelled_backpressure",
-                             "a labelled segment was dropped: the learner did not keep up");
-          }
-        }
-        if (labelled.fetch_add(static_cast<int64_t>(batch.size())) +
-                    static_cast<int64_t>(batch.size()) >=
-                c.max_segments &&
-            c.max_segments > 0) {
-          stop_taking = true;
-        }
-      }
-    });
+    // Every worker loads its own prior (threads own their state).
+    priors.push_back(MotionPrior::Load(c.prior));
+    queues.push_back(std::make_unique<BatchQueue>(static_cast<size_t>(c.queue_batches)));
   }
+  version = priors.front()->version();
+}
 
-  auto publish_status = [&](std::string_view state) {
-    msg::ProcessStatus st;
-    st.role(std::string(msg::status::kRoleReward));
-    st.process_id(shard.index);
-    char host[256] = {};
-    gethostname(host, sizeof host - 1);
-    st.host(std::string(host).substr(0, 64));
-    st.pid(static_cast<uint32_t>(getpid()));
-    st.state(std::string(state));
-    auto add = [&](std::string_view name, double v) {
-      msg::Metric m;
-      m.name(std::string(name).substr(0, 48));
-      m.value(v);
-      st.metrics().push_back(m);
-    };
-    add(msg::status::kSegmentsIn, static_cast<double>(segments_in));
-    add(msg::status::kSegmentsLabelled, static_cast<double>(labelled));
-    add(msg::status::kQueueDepth, static_cast<double>(queue.Depth()));
-    add(msg::status::kLabelMsPerSegment, label_ms);
-    add(msg::status::kMeanStabShare,
-        frames > 0 ? static_cast<double>(rewarded_frames) / static_cast<double>(frames) : 0.0);
-    const auto rej = reader.Rejections(), app = app_rejections.Snapshot();
-    for (int r = 0; r < static_cast<int>(transport::RejectReason::kCount); ++r) {
-      const auto reason = static_cast<transport::RejectReason>(r);
-      const uint64_t n = rej[reason] + app[reason];
-      if (n > 0) {
-        add(std::string(msg::status::kRejectedPrefix) + std::string(transport::ReasonName(reason)),
-            static_cast<double>(n));
-      }
+void Service::Collect() {
+  size_t queued = 0;
+  for (const auto& q : queues) queued += q->Segments();
+  queue_depth.Set(static_cast<double>(queued));
+  const int64_t n = frames.load();
+  stab_share.Set(n > 0 ? static_cast<double>(rewarded_frames.load()) / static_cast<double>(n)
+                       : 0.0);
+  transport::RejectionCounts total = reader.Rejections();
+  const transport::RejectionCounts own = app_rejections.Snapshot();
+  for (size_t i = 0; i < total.by_reason.size(); ++i) total.by_reason[i] += own.by_reason[i];
+  status::SetRejections(registry, total);
+}
+
+// Writes `out`, retrying back-pressure until it goes out, or until the flush deadline once
+// shutdown began.
+void Service::Publish(msg::LabelledSegment& out) {
+  std::lock_guard lock(writer_mu);
+  while (!writer.Write(out)) {
+    labelled_blocked.Add();
+    if (SteadyNs() > flush_deadline_ns.load()) {
+      segments_dropped.Add();
+      common::WarnOnce("reward.dropped",
+                       "shutdown: the learner still applies back-pressure after flush_timeout_s; "
+                       "the remaining labelled segments are given up (counted as "
+                       "segments_dropped; the actors' history still holds them)");
+      return;
     }
-    status_writer.Write(st);
-  };
+  }
+  segments_labelled.Add();
+}
 
-  publish_status(msg::status::kStateRunning);
-  auto last_status = std::chrono::steady_clock::now();
-  std::vector<msg::TrajectorySegment> taken, batch;
+void Service::WorkerLoop(int w) {
+  SegmentLabeler labeler(*priors[static_cast<size_t>(w)], c.equations);
+  std::vector<msg::TrajectorySegment> batch;
+  std::vector<SegmentRequest> requests;
+  std::vector<SegmentLabels> labels;
+  std::vector<TaskRewardParams> params;
+  while (queues[static_cast<size_t>(w)]->Pop(batch)) {
+    const auto t0 = Clock::now();
+    requests.clear();
+    params.resize(batch.size());
+    for (size_t i = 0; i < batch.size(); ++i) {
+      const auto& s = batch[i];
+      LookupTask(c.equations, s.header().task_id().to_string(), params[i]);
+      requests.push_back({std::span<const float>(s.pose()),
+                          std::span<const float>(s.task_reward()), static_cast<int>(s.n_steps()),
+                          params[i],
+                          SegmentSeed(cfg.run.seed, s.actor_id(), s.header().episode_id(),
+                                      s.header().segment_index())});
+    }
+    labeler.Label(requests, labels);
+    label_ms.Set(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() /
+                 static_cast<double>(batch.size()));
+    for (size_t i = 0; i < batch.size(); ++i) {
+      int64_t rewarded = 0;
+      for (float r : labels[i].stab_reward) rewarded += r > 0 ? 1 : 0;
+      rewarded_frames += rewarded;
+      frames += static_cast<int64_t>(labels[i].stab_reward.size());
+      auto out = MakeLabelled(batch[i], labels[i], params[i], version);
+      Publish(out);
+    }
+    if (c.max_segments > 0 && static_cast<int64_t>(segments_labelled.Value()) >= c.max_segments) {
+      enough = true;
+    }
+  }
+}
+
+void Service::TakeLoop() {
+  std::vector<msg::TrajectorySegment> taken;
+  std::vector<std::vector<msg::TrajectorySegment>> batches(queues.size());
   TaskRewardParams params;
-  while (!common::ShutdownRequested() && !stop_taking) {
+  const auto fits = [&](Clock::time_point deadline) {
+    for (auto& q : queues) {
+      if (!q->WaitForRoom(deadline)) return false;
+    }
+    return true;
+  };
+  while (!common::ShutdownRequested() && !enough) {
+    // Take only while every worker can queue a batch: otherwise the segments wait in the reader.
+    if (!fits(Clock::now() + std::chrono::milliseconds(200))) continue;
     taken.clear();
-    reader.Take(taken, std::chrono::milliseconds(c.take_timeout_ms),
-                static_cast<size_t>(c.batch_segments));
+    if (reader.Take(taken, std::chrono::milliseconds(200), static_cast<size_t>(c.batch_segments)) ==
+        0) {
+      continue;
+    }
+    const auto fill_until = Clock::now() + std::chrono::milliseconds(c.take_timeout_ms);
+    while (taken.size() < static_cast<size_t>(c.batch_segments) && Clock::now() < fill_until &&
+           !common::ShutdownRequested()) {
+      reader.Take(taken,
+                  std::chrono::duration_cast<std::chrono::milliseconds>(fill_until - Clock::now()),
+                  static_cast<size_t>(c.batch_segments) - taken.size());
+    }
     for (auto& s : taken) {
-      if (s.actor_id() % shard.count != shard.index) continue;
-      ++segments_in;
+      if (s.actor_id() % shard.count != shard.index) {
+        other_shard.Add();
+        continue;
+      }
+      segments_in.Add();
       if (s.pose_dim() != msg::kRobotPoseDim) {
         app_rejections.Count(transport::RejectReason::kSizeMismatch,
                              "pose_dim " + std::to_string(s.pose_dim()) + " is not " +
                                  std::to_string(msg::kRobotPoseDim));
         continue;
       }
-      if (!LookupTask(c.reward, s.header().task_id().to_string(), params)) {
+      if (!LookupTask(c.equations, s.header().task_id().to_string(), params)) {
         app_rejections.Count(transport::RejectReason::kUnknownTask,
                              "no lambda/q for task '" + s.header().task_id().to_string() + "'");
         continue;
       }
-      batch.push_back(std::move(s));
+      batches[(s.actor_id() / shard.count) % queues.size()].push_back(std::move(s));
     }
-    if (!batch.empty()) {
-      queue.Push(std::move(batch));
-      batch.clear();
-    }
-    if (std::chrono::steady_clock::now() - last_status >
-        std::chrono::milliseconds(c.status_period_ms)) {
-      publish_status(msg::status::kStateRunning);
-      last_status = std::chrono::steady_clock::now();
+    for (size_t w = 0; w < queues.size(); ++w) {
+      if (batches[w].empty()) continue;
+      queues[w]->Push(std::move(batches[w]));
+      batches[w].clear();
     }
   }
-  queue.Close();
+}
+
+}  // namespace
+
+int RunRewardService(const RewardProcessConfig& config, int metrics_port,
+                     const std::string& metrics_bind) {
+  SetTorchThreads(1);
+  common::MetricsRegistry registry;
+  auto participant = transport::Participant::Create(config.transport);
+  Service svc(config, participant, registry);
+  spdlog::info("prior {} ({} parameters, {} DDIM steps); shard {}/{}; {} worker(s)", svc.version,
+               svc.priors.front()->parameter_count(), svc.priors.front()->sample_steps(),
+               svc.shard.index, svc.shard.count, config.reward.workers);
+  std::unique_ptr<common::MetricsServer> server;
+  if (metrics_port >= 0) {
+    server = std::make_unique<common::MetricsServer>(registry, metrics_port, metrics_bind);
+    spdlog::info("metrics on http://{}:{}/metrics", metrics_bind, server->port());
+  }
+  status::StatusOptions so;
+  so.role = std::string(names::kRoleReward);
+  so.process_id = svc.shard.index;
+  so.run_seed = config.run.seed;
+  so.period = std::chrono::milliseconds(config.reward.status_period_ms);
+  so.rates = {{std::string(names::kSegmentsLabelled), std::string(names::kSegmentsPerS)}};
+  so.collect = [&svc] { svc.Collect(); };
+  status::StatusPublisher status(participant, registry, std::move(so));
+  const int wake = common::AddShutdownCallback([&svc] {
+    svc.flush_deadline_ns = SteadyNs() + static_cast<int64_t>(svc.c.flush_timeout_s * 1e9);
+    for (auto& q : svc.queues) q->Wake();
+  });
+
+  std::vector<std::thread> workers;
+  for (int w = 0; w < config.reward.workers; ++w) {
+    workers.emplace_back([&svc, w] { svc.WorkerLoop(w); });
+  }
+  status.SetState(names::kStateRunning);
+  svc.TakeLoop();
+  status.SetState(names::kStateStopping);
+  if (svc.flush_deadline_ns.load() == std::numeric_limits<int64_t>::max()) {
+    svc.flush_deadline_ns = SteadyNs() + static_cast<int64_t>(config.reward.flush_timeout_s * 1e9);
+  }
+  for (auto& q : svc.queues) q->Close();
   for (auto& t : workers) t.join();
-  publish_status(msg::status::kStateStopping);
-  writer.WaitForAcknowledgments(std::chrono::milliseconds(2000));
-  spdlog::info("stopped after labelling {} segments", labelled.load());
+  const int64_t left_ms = std::max<int64_t>(0, (svc.flush_deadline_ns.load() - SteadyNs()) / 1'000'000);
+  if (!svc.writer.WaitForAcknowledgments(std::chrono::milliseconds(left_ms))) {
+    spdlog::warn("not every labelled segment was acknowledged within flush_timeout_s");
+  }
+  status.Stop();
+  common::RemoveShutdownCallback(wake);
+  spdlog::info("stopped after labelling {} segments ({} dropped)", svc.segments_labelled.Value(),
+               svc.segments_dropped.Value());
   return 0;
 }
 

@@ -1,54 +1,50 @@
 // flam-reward's service mode: subscribes to flam/segments, labels segments with the stabilizing
-// reward (batched, on worker threads that each own a prior), publishes flam/labelled, and a status
-// on flam/status. Malformed samples are rejected and counted by the transport; this service adds
-// its own rejections (kUnknownTask: no lambda/q for the task; kSizeMismatch: pose_dim is not the
-// robot pose layout) to the same counter and keeps running.
+// reward (batched, on worker threads that each own a prior), publishes flam/labelled, and its
+// status on flam/status (idl/status). Malformed samples are rejected and counted by the transport;
+// this service adds its own rejections (kUnknownTask: no lambda/q for the task; kSizeMismatch:
+// pose_dim is not the robot pose layout) to the same counts and keeps running.
+//
+// Configuration: the `reward` section of the shared run file (RewardSection) plus the `run` and
+// `transport` sections every process reads; the other processes' sections are ignored, so one run
+// file and one --set list serve every process of a run.
+//
+// Flow control (no segment is dropped while the run goes on): the main thread takes segments only
+// while every worker's queue has room for a batch, so a slow service (or a learner that holds it
+// back) leaves segments in the DDS reader, whose keep-all limit pushes back on the actors; a
+// labelled write that meets back-pressure is retried until it goes out. A worker owns the actors
+// with actor_id % workers == its index, so each actor's segments are published in order.
 //
 // Sharding: with `shard` "i/M" the service labels only segments with actor_id % M == i, so M
 // services split the actors (every service still receives every segment; the filter is local).
 //
-// Shutdown: SIGINT/SIGTERM stops taking new segments; the batches already taken are labelled and
-// published, then the process exits 0.
+// Shutdown (SIGINT/SIGTERM, or max_segments): stops taking; the batches already queued are
+// labelled and published, retrying back-pressure for at most flush_timeout_s (what is still
+// unpublished then is counted as segments_dropped), then the process exits 0. Segments left in the
+// reader stay in the actors' transient-local history for the next service.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "common/config.h"
+#include "common/run_config.h"
 #include "idl/transport/transport.h"
-#include "reward_service/prior/motion_prior.h"
-#include "reward_service/reward/stabilizing_reward.h"
+#include "reward_service/service/reward_config.h"
 
 namespace flam::reward {
 
-struct ServiceConfig {
+// flam-reward's configuration (service and --score modes).
+struct RewardProcessConfig {
+  common::RunSection run;
   transport::TransportConfig transport;
-  PriorOptions prior;
-  RewardConfig reward;
-  std::string shard = "0/1";
-  int workers = 1;           // labelling threads (each: one prior, one torch thread)
-  int batch_segments = 8;    // segments per labelling batch
-  int take_timeout_ms = 20;  // how long to wait for more segments before labelling a partial batch
-  uint64_t seed = 0;         // base of the per-segment prior noise seeds
-  int status_period_ms = 1000;
-  int64_t max_segments = 0;  // stop after labelling this many (0: run until a signal); for tests
+  RewardSection reward;
 
   template <class V>
   void Visit(V& v) {
+    v.Section("run", run);
     v.Section("transport", transport);
-    v.Section("prior", prior);
     v.Section("reward", reward);
-    v.Field("shard", shard, "i/M: label only actor_id % M == i");
-    v.Field("workers", workers, "labelling threads", common::Range<int>{1, 64});
-    v.Field("batch_segments", batch_segments, "segments per labelling batch",
-            common::Range<int>{1, 1024});
-    v.Field("take_timeout_ms", take_timeout_ms, "wait for a fuller batch at most this long (ms)",
-            common::Range<int>{1, 10000});
-    v.Field("seed", seed, "base seed of the prior's per-segment noise");
-    v.Field("status_period_ms", status_period_ms, "status publication period (ms)",
-            common::Range<int>{50, 600000});
-    v.Field("max_segments", max_segments, "exit after this many labelled segments (0: never)",
-            common::Range<int64_t>{0, int64_t{1} << 50});
+    for (const char* other : {"actor", "learner", "launch"}) v.Ignore(other);
   }
 };
 
@@ -58,10 +54,13 @@ struct Shard {
 // Parses "i/M" (0 <= i < M); throws common::ConfigError naming the value otherwise.
 Shard ParseShard(const std::string& text);
 
-// Seed of a segment's prior noise, from its identity only.
-uint64_t SegmentSeed(uint64_t base, uint32_t actor_id, uint64_t episode_id, uint32_t segment_index);
+// Seed of a segment's prior noise, from the run seed and the segment's identity only.
+uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
+                     uint32_t segment_index);
 
-// Runs until shutdown (or max_segments); returns the process exit code.
-int RunRewardService(const ServiceConfig& config);
+// Runs until shutdown (or max_segments); returns the process exit code. metrics_port < 0: no
+// Prometheus endpoint.
+int RunRewardService(const RewardProcessConfig& config, int metrics_port = -1,
+                     const std::string& metrics_bind = "127.0.0.1");
 
 }  // namespace flam::reward

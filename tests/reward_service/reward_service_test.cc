@@ -48,13 +48,13 @@ TEST(RewardService, ShardParsingNamesBadValues) {
 TEST(RewardService, LabelsItsShardRejectsUnknownTasksAndPublishesLabelledSegments) {
   const auto model = std::filesystem::temp_directory_path() / "flam_service_tiny.flamprior";
   WriteModelFile(model, testing::TinyPrior());
-  ServiceConfig c;
-  c.transport.domain = 100 + static_cast<int>(getpid() % 100);
+  RewardProcessConfig c;
+  c.transport.domain = 95;  // this test's own (below the ephemeral port range)
   c.transport.run = "reward_service_test_" + std::to_string(getpid());
-  c.prior.model_file = model.string();
-  c.shard = "0/2";
-  c.max_segments = 2;
-  c.status_period_ms = 100;
+  c.reward.prior.model_file = model.string();
+  c.reward.shard = "0/2";
+  c.reward.max_segments = 2;
+  c.reward.status_period_ms = 100;
   int rc = -1;
   std::thread service([&] { rc = RunRewardService(c); });
 

@@ -17,6 +17,7 @@
 #include <random>
 #include <vector>
 
+#include "common/log.h"
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/runtime.h"
 
@@ -39,7 +40,7 @@ void AddLinear(std::vector<Gemm>& g, int64_t rows, int64_t in, int64_t out, bool
 struct Shapes {
   int64_t obs, act, latent, enc, mlp, bins = 101, num_q;
   int64_t batch, horizon, samples, pi_trajs, iterations;
-  bool q_subset, share_first_layer;
+  bool q_subset, share_first_layer, encode_once;
 };
 
 // Every Linear of TDMPC2.md §2 (one update) with the grads autograd needs: no dX into obs or into
@@ -58,14 +59,20 @@ std::vector<Gemm> UpdateGemms(const Shapes& s) {
     AddLinear(g, rows, s.mlp, 2 * s.act, dx, dw);
   };
   const int64_t picked = s.q_subset ? 2 : s.num_q;
-  // TD target: encoder on obs[1..H], pi, target heads.
-  AddLinear(g, h * b, s.obs, s.enc, false, false);
-  AddLinear(g, h * b, s.enc, s.latent, false, false);
+  // Encoder: obs[1..H] without grad and obs[0] with, or all H+1 rows in one pass with grad.
+  if (s.encode_once) {
+    AddLinear(g, (h + 1) * b, s.obs, s.enc, false, true);
+    AddLinear(g, (h + 1) * b, s.enc, s.latent, true, true);
+  } else {
+    AddLinear(g, h * b, s.obs, s.enc, false, false);
+    AddLinear(g, h * b, s.enc, s.latent, false, false);
+    AddLinear(g, b, s.obs, s.enc, false, true);
+    AddLinear(g, b, s.enc, s.latent, true, true);
+  }
+  // TD target: pi and the target heads on the next latents.
   pi(h * b, false, false, false);
   for (int64_t k = 0; k < picked; ++k) head(h * b, s.bins, false, false);
-  // Rollout from enc(obs[0]) through H dynamics steps.
-  AddLinear(g, b, s.obs, s.enc, false, true);
-  AddLinear(g, b, s.enc, s.latent, true, true);
+  // Rollout through H dynamics steps.
   for (int64_t t = 0; t < h; ++t) head(b, s.latent, true, true);
   // Reward and every Q head on (z_0..z_{H-1}, a).
   head(h * b, s.bins, true, true);
@@ -184,7 +191,7 @@ int main(int argc, char** argv) {
   std::vector<int> threads = {1, 2};
   int warmup = 2, repeats = 5;
   std::string model_size = "5";
-  bool compare_savings = false;
+  bool compare_savings = false, ablate_savings = false;
   std::string only;
   app.add_option("--robots", robots, "h1 (obs 51, action 19) and/or h1hand (obs 151, action 61)")
       ->check(CLI::IsMember({"h1", "h1hand"}));
@@ -195,27 +202,41 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"1", "5", "19", "48", "317"}));
   app.add_flag("--compare-savings", compare_savings,
                "also time with the exact savings switched off (the official code's FLOPs)");
-  app.add_option("--only", only, "profiling: run just the update or just planning, no baseline")
+  app.add_flag("--ablate-savings", ablate_savings, "also time with each saving off on its own");
+  app.add_option("--only", only, "time just the update or just planning, without the baseline")
       ->check(CLI::IsMember({"update", "plan"}));
   CLI11_PARSE(app, argc, argv);
 
   try {
+    flam::common::InitLogging("flam-bench-learner", "info");  // to stderr: stdout is the JSON
     nlohmann::json out = {{"benchmark", "flam-bench-learner"},
                           {"model_size", model_size},
                           {"batch_size", 256},
                           {"horizon", 3},
                           {"rows", nlohmann::json::array()}};
-    std::vector<bool> variants = {true};
-    if (compare_savings) variants.push_back(false);
+    struct Variant {
+      const char* name;
+      bool q_subset, share_first_layer, encode_once;
+    };
+    // "default": the savings that are on by default (encode_once is off: measured slower).
+    std::vector<Variant> variants = {{"default", true, true, false}};
+    if (compare_savings) variants.push_back({"none", false, false, false});
+    if (ablate_savings) {
+      variants.push_back({"no_eval_sampled_q_only", false, true, false});
+      variants.push_back({"no_share_first_layer", true, false, false});
+      variants.push_back({"with_encode_once", true, true, true});
+    }
     for (const std::string& robot : robots) {
       const int o = robot == "h1" ? 51 : 151;
       const int a = robot == "h1" ? 19 : 61;
       for (int th : threads) {
         const RuntimeInfo rt = ConfigureRuntime(th, 0);
-        for (bool savings : variants) {
+        for (const Variant& v : variants) {
           TdMpc2Config cfg;
           cfg.model_size = model_size;
-          cfg.eval_sampled_q_only = cfg.share_first_layer = cfg.encode_once = savings;
+          cfg.eval_sampled_q_only = v.q_subset;
+          cfg.share_first_layer = v.share_first_layer;
+          cfg.encode_once = v.encode_once;
           Agent agent(cfg, {o, a, 1000}, 1);
           const ModelDims& d = agent.dims();
           const PlannerSettings& p = agent.planner();
@@ -231,15 +252,19 @@ int main(int argc, char** argv) {
                          p.num_samples,
                          p.num_pi_trajs,
                          p.iterations,
-                         savings,
-                         savings};
+                         v.q_subset,
+                         v.share_first_layer,
+                         v.encode_once};
           const Batch batch = RandomBatch(cfg.horizon, cfg.batch_size, o, a);
           std::vector<float> obs(o, 0.1f), action(a);
           if (!only.empty()) {
-            for (int i = 0; i < warmup + repeats; ++i) {
+            int i = 0;
+            const Timing t = Median(warmup, repeats, [&] {
               if (only == "update") agent.Update(batch);
-              if (only == "plan") agent.Act(obs, i == 0, false, action);
-            }
+              if (only == "plan") agent.Act(obs, i++ == 0, false, action);
+            });
+            std::cerr << robot << " threads " << th << " savings " << v.name << ": " << only << " "
+                      << t.wall_ms << " ms (cpu " << t.cpu_ms << ")\n";
             continue;
           }
           const Timing update = Median(warmup, repeats, [&] { agent.Update(batch); });
@@ -256,7 +281,7 @@ int main(int argc, char** argv) {
           // update, 48.7 per 6-iteration plan (64.9 with 8). For h1 the same count from the
           // official code's shapes (our enumeration with the savings off).
           Shapes official = s;
-          official.q_subset = official.share_first_layer = false;
+          official.q_subset = official.share_first_layer = official.encode_once = false;
           const double ref_update = robot == "h1hand" ? 39.0 : Gflop(UpdateGemms(official));
           const double ref_plan =
               robot == "h1hand" ? (p.iterations == 8 ? 64.9 : 48.7) : Gflop(PlanGemms(official));
@@ -267,7 +292,7 @@ int main(int argc, char** argv) {
               {"threads", rt.torch_threads},
               {"blas", rt.blas},
               {"blas_threads", rt.blas_threads},
-              {"savings", savings},
+              {"savings", v.name},
               {"parameters", agent.num_parameters()},
               {"plan_iterations", p.iterations},
               {"update_ms", update.wall_ms},
@@ -289,7 +314,7 @@ int main(int argc, char** argv) {
               {"plan_gflop_reference", ref_plan},
               {"plan_reference_gflop_per_s", ref_plan / (plan.wall_ms / 1000)},
           });
-          std::cerr << robot << " threads " << th << " savings " << savings << ": update "
+          std::cerr << robot << " threads " << th << " savings " << v.name << ": update "
                     << update.wall_ms << " ms (cpu " << update.cpu_ms << ", raw "
                     << raw_update.wall_ms << " / cpu " << raw_update.cpu_ms << "), plan "
                     << plan.wall_ms << " ms (cpu " << plan.cpu_ms << ", raw " << raw_plan.wall_ms

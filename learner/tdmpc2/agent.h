@@ -2,8 +2,8 @@
 // Plain-C++ facade (the implementation is in agent.cc, the only place it meets torch).
 //
 // Update order and losses: TDMPC2.md §2 (tdmpc2.py::_update, update_pi). Planning: §3. Savings that
-// keep the math identical (TdMpc2Config::eval_sampled_q_only, share_first_layer, encode_once) are
-// on by default.
+// keep the math identical (TdMpc2Config::eval_sampled_q_only, share_first_layer) are on by default;
+// encode_once is off (measured slower).
 //
 // Randomness: one torch generator (seeded from `seed`) draws, in the reference's order, policy
 // noise, Q-head picks and planner noise; std::mt19937_64 draws replay samples. Dropout masks are

@@ -74,7 +74,10 @@ struct TdMpc2Config : HeadSettings, MppiSettings {
   // Planning (TDMPC2.md §3); the other MPPI keys are in MppiSettings.
   int iterations = 6;  // +2 when action_dim >= 20, as the reference does
 
-  bool encode_once = true;  // update: one encoder pass over obs[0..H] (same math)
+  // Update: one encoder pass over obs[0..H] with grad instead of obs[1..H] without + obs[0] with
+  // (same math). Off by default: autograd then runs the encoder's backward over all H+1 rows
+  // (zero gradient on H of them), which measured 0-9% slower per 5M update than the two passes.
+  bool encode_once = false;
 
   // Runtime.
   std::string device = "cpu";
@@ -149,7 +152,8 @@ struct TdMpc2Config : HeadSettings, MppiSettings {
             "evaluate only the 2 sampled Q heads (same math, fewer FLOPs)");
     v.Field("share_first_layer", share_first_layer,
             "planning: compute the latent part of the t=0 first layer once (same math)");
-    v.Field("encode_once", encode_once, "update: one encoder pass over obs[0..H] (same math)");
+    v.Field("encode_once", encode_once,
+            "update: one encoder pass over obs[0..H] (same math; slower with autograd, see README)");
 
     v.Choice("device", device, "torch device", {"cpu", "cuda"});
     v.Field("threads", threads, "torch intra-op threads (0: all usable cores)",

@@ -289,6 +289,7 @@ TEST(AgentTest, OneUpdateGivesTheLossesComputedIndependentlyFromTheFormulas) {
 
 TEST(AgentTest, SavingsDoNotChangeTheUpdates) {
   TdMpc2Config fast = TinyConfig();  // dropout 0.01 and the entropy term on
+  fast.eval_sampled_q_only = fast.share_first_layer = fast.encode_once = true;
   TdMpc2Config full = fast;
   full.eval_sampled_q_only = false;
   full.share_first_layer = false;

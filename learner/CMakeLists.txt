@@ -29,12 +29,13 @@ if(FLAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
   add_subdirectory(service)
 endif()
 
-# flam-train-local trains on the simulation library's tasks, through the adapter in apps/ (kept out
-# of flam_learner so that the library does not depend on actors/).
+# flam-train-local trains on the simulation library's tasks, through the adapter in apps/, with FLAM's
+# stabilizing reward from reward_service/ (kept out of flam_learner so that the library depends on
+# neither).
 if(TARGET flam_sim)
   flam_library(flam_learner_sim
-    SOURCES apps/sim_env_adapter.cc
-    DEPS flam_learner flam_sim
+    SOURCES apps/sim_env_adapter.cc apps/episode_labeler.cc
+    DEPS flam_learner flam_sim flam_reward
   )
   flam_executable(flam-train-local
     SOURCES apps/train_local_main.cc

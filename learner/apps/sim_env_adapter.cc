@@ -15,4 +15,8 @@ StepResult SimEnvAdapter::Step(std::span<const float> action, std::span<float> o
   return {r.reward, r.terminated, r.truncated};
 }
 
+void SimEnvAdapter::WritePose(std::span<float> pose) const {
+  env_->WriteRobotPose(pose.first<msg::kRobotPoseDim>());
+}
+
 }  // namespace flam::learner

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "actors/sim/env.h"
+#include "idl/robot_pose.h"
 #include "learner/train/env.h"
 
 namespace flam::learner {
@@ -19,6 +20,8 @@ class SimEnvAdapter : public Env {
   int max_episode_steps() const override { return env_->spec().max_episode_steps; }
   void Reset(uint64_t seed, std::span<float> obs) override;
   StepResult Step(std::span<const float> action, std::span<float> obs) override;
+  int pose_dim() const override { return msg::kRobotPoseDim; }
+  void WritePose(std::span<float> pose) const override;
 
  private:
   std::unique_ptr<sim::Env> env_;

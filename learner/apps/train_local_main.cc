@@ -1,7 +1,9 @@
 // flam-train-local: single-process TD-MPC2 training (no DDS) on a task of the simulation library.
-//   flam-train-local --task h1-walk-v0 [--assets DIR] [--config FILE] [--set steps=100000]
-//                    [--device cpu|cuda] [--threads N] [--work-dir DIR] [--resume] [--list]
-// Config keys are the reference's (config.yaml) names; --print-config lists them all with help.
+//   flam-train-local --task h1-walk-v0 [--lambda L] [--assets DIR] [--config FILE]
+//                    [--set steps=100000] [--device cpu|cuda] [--threads N] [--work-dir DIR]
+//                    [--resume] [--list]
+// Config keys are the reference's (config.yaml) names, plus FLAM's lambda, segment_steps and
+// reward.* (learner/apps/episode_labeler.h); --print-config lists them all with help.
 #include <iostream>
 
 #include "actors/sim/registry.h"
@@ -9,9 +11,24 @@
 #include "common/config.h"
 #include "common/log.h"
 #include "common/metrics.h"
+#include "learner/apps/episode_labeler.h"
 #include "learner/apps/sim_env_adapter.h"
 #include "learner/tdmpc2/runtime.h"
 #include "learner/train/trainer.h"
+
+namespace {
+
+struct Config {
+  flam::learner::TrainLocalConfig train;
+  flam::learner::FlamRewardSettings flam;
+  template <class V>
+  void Visit(V& v) {
+    train.Visit(v);
+    flam.Visit(v);
+  }
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace flam;
@@ -26,6 +43,9 @@ int main(int argc, char** argv) {
   app.add_option("--device", device, "torch device")->check(CLI::IsMember({"cpu", "cuda"}));
   app.add_option("--threads", threads, "torch threads (0: all cores)")->check(CLI::Range(0, 1024));
   app.add_option("--work-dir", work_dir, "output directory (default runs/<task>/seed<seed>)");
+  std::string lambda;
+  app.add_option("--lambda", lambda,
+                 "Eq. 7 lambda (= --set lambda=L): 0 plain TD-MPC2 (default), -1 the task's value");
   app.add_flag("--resume", resume, "continue from the checkpoint in the work directory");
   app.add_flag("--list", list, "list the task ids and exit");
   return common::RunProcess("flam-train-local", argc, argv, app, flags, [&]() -> int {
@@ -38,12 +58,14 @@ int main(int argc, char** argv) {
     if (!device.empty()) overrides.push_back("device=" + device);
     if (threads >= 0) overrides.push_back("threads=" + std::to_string(threads));
     if (!work_dir.empty()) overrides.push_back("work_dir=" + work_dir);
-    learner::TrainLocalConfig cfg;
-    common::LoadConfig(cfg, flags.config_path, overrides);
+    if (!lambda.empty()) overrides.push_back("lambda=" + lambda);
+    Config full;
+    common::LoadConfig(full, flags.config_path, overrides);
     if (flags.print_config) {
-      std::cout << common::DumpConfig(cfg, /*with_help=*/true);
+      std::cout << common::DumpConfig(full, /*with_help=*/true);
       return 0;
     }
+    const learner::TrainLocalConfig& cfg = full.train;
     learner::CheckDevice(cfg.agent.device);
     const learner::RuntimeInfo rt =
         learner::ConfigureRuntime(cfg.agent.threads, cfg.agent.blas_threads);
@@ -51,6 +73,18 @@ int main(int argc, char** argv) {
     options.assets_dir = assets;
     learner::SimEnvAdapter env(sim::MakeEnv(cfg.task, options));
     learner::Trainer trainer(cfg, env);
+    std::unique_ptr<learner::FlamEpisodeLabeler> labeler;
+    if (full.flam.lambda != 0 || full.flam.stab_metrics) {
+      labeler = std::make_unique<learner::FlamEpisodeLabeler>(full.flam, cfg.task,
+                                                              env.max_episode_steps(), cfg.seed);
+      trainer.set_labeler(labeler.get());
+      const auto& p = labeler->params();
+      spdlog::info("FLAM: R = R_T + {} * {} / {} * R_S, segments of {} steps, prior {}", p.lambda,
+                   p.q, p.max_episode_length, full.flam.segment_steps, labeler->prior_version());
+      if (p.lambda == 0) spdlog::info("plain TD-MPC2 (lambda 0): R_S is logged, not trained on");
+    } else {
+      spdlog::info("plain TD-MPC2 (lambda 0): trained on the task reward");
+    }
     spdlog::info("task {} (obs {}, action {}, {} steps per episode), {} parameters, {}; {}",
                  env.name(), env.obs_dim(), env.action_dim(), env.max_episode_steps(),
                  trainer.agent().num_parameters(), rt.Describe(), trainer.work_dir().string());

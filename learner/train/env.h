@@ -27,6 +27,11 @@ class Env {
   virtual void Reset(uint64_t seed, std::span<float> obs) = 0;
   // Applies `action` (action_dim values in [-1, 1]) and writes the next observation into obs.
   virtual StepResult Step(std::span<const float> action, std::span<float> obs) = 0;
+
+  // The robot's pose in the current state (idl/robot_pose.h layout), for the stabilizing reward;
+  // 0 (the default) when the env has no robot pose.
+  virtual int pose_dim() const { return 0; }
+  virtual void WritePose(std::span<float> /*pose*/) const {}
 };
 
 }  // namespace flam::learner

@@ -25,7 +25,7 @@ const std::vector<std::string> kTrainColumns = {
     "step",        "episode",          "return",       "length",     "terminated",
     "updates",     "consistency_loss", "reward_loss",  "value_loss", "total_loss",
     "grad_norm",   "pi_loss",          "pi_grad_norm", "pi_entropy", "pi_scale",
-    "steps_per_s", "elapsed_s"};
+    "steps_per_s", "elapsed_s",        "stab_return",  "train_return"};
 const std::vector<std::string> kEvalColumns = {"step",        "episode",  "mean_return",
                                                "mean_length", "episodes", "elapsed_s"};
 
@@ -87,6 +87,15 @@ struct Trainer::Gauges {
 
 void Trainer::set_metrics(common::MetricsRegistry* metrics) {
   gauges_ = metrics ? std::make_unique<Gauges>(*metrics) : nullptr;
+}
+
+void Trainer::set_labeler(EpisodeLabeler* labeler) {
+  if (labeler && env_.pose_dim() <= 0) {
+    throw std::invalid_argument("env '" + env_.name() +
+                                "' has no robot pose, so it cannot get the stabilizing reward "
+                                "(set lambda to 0)");
+  }
+  labeler_ = labeler;
 }
 
 Trainer::Trainer(const TrainLocalConfig& cfg, Env& env)
@@ -225,9 +234,20 @@ void Trainer::EpisodeBoundary() {
     eval_next_ = false;
   }
   if (step_ > 0) {
+    double stab_return = NAN;
+    double train_return = ep_return_;
+    const std::vector<float>* train_reward = &ep_reward_;
+    if (labeler_) {
+      ep_train_reward_.resize(ep_reward_.size());
+      stab_return = labeler_->Label(static_cast<uint64_t>(episode_), ep_pose_, ep_reward_,
+                                    ep_train_reward_);
+      train_return = 0;
+      for (const float r : ep_train_reward_) train_return += r;
+      train_reward = &ep_train_reward_;
+    }
     // The reference adds the finished episode here, at the start of the next loop iteration.
-    buffer_->AddEpisode({0, 0, static_cast<uint64_t>(episode_)}, ep_obs_, ep_action_, ep_reward_,
-                        terminated_, !terminated_);
+    buffer_->AddEpisode({0, 0, static_cast<uint64_t>(episode_)}, ep_obs_, ep_action_,
+                        *train_reward, terminated_, !terminated_);
     last_return_ = ep_return_;
     const UpdateStats& s = last_stats_;
     logs_->train->Row({static_cast<double>(step_), static_cast<double>(episode_), ep_return_,
@@ -235,7 +255,7 @@ void Trainer::EpisodeBoundary() {
                        static_cast<double>(agent_->num_updates()), s.consistency_loss,
                        s.reward_loss, s.value_loss, s.total_loss, s.grad_norm, s.pi_loss,
                        s.pi_grad_norm, s.pi_entropy, s.pi_scale, logs_->StepsPerSecond(step_),
-                       logs_->Elapsed()});
+                       logs_->Elapsed(), stab_return, train_return});
     ++episode_;
     ++result_.episodes;
   }
@@ -275,6 +295,10 @@ TrainResult Trainer::Run() {
           common::DeriveSeed(cfg_.seed, {kStreamTrainEpisode, static_cast<uint64_t>(episode_)}),
           obs);
       ep_obs_.assign(obs.begin(), obs.end());
+      if (labeler_) {
+        ep_pose_.resize(static_cast<size_t>(env_.pose_dim()));
+        env_.WritePose(ep_pose_);
+      }
       ep_action_.clear();
       ep_reward_.clear();
       t = 0;
@@ -294,6 +318,11 @@ TrainResult Trainer::Run() {
     ep_obs_.insert(ep_obs_.end(), obs.begin(), obs.end());
     ep_action_.insert(ep_action_.end(), action.begin(), action.end());
     ep_reward_.push_back(static_cast<float>(r.reward));
+    if (labeler_) {
+      const size_t rows = ep_pose_.size();
+      ep_pose_.resize(rows + static_cast<size_t>(env_.pose_dim()));
+      env_.WritePose(std::span<float>(ep_pose_).subspan(rows));
+    }
     ep_return_ += r.reward;
     terminated_ = r.terminated;
     done = r.terminated || r.truncated || t >= t_max;

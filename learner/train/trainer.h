@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,17 @@ struct TrainLocalConfig {
   }
 };
 
+// Turns a finished training episode's task rewards into the rewards it is trained on, before it
+// enters the replay buffer: FLAM's Eq. 7 in flam-train-local (learner/apps/episode_labeler.h).
+class EpisodeLabeler {
+ public:
+  virtual ~EpisodeLabeler() = default;
+  // poses: (steps + 1) rows of env.pose_dim() values, the states s_0 .. s_T; task_reward: steps
+  // values. Writes `steps` training rewards and returns the episode's sum of R_S.
+  virtual double Label(uint64_t episode, std::span<const float> poses,
+                       std::span<const float> task_reward, std::span<float> reward) = 0;
+};
+
 struct EvalRecord {
   int64_t step = 0;
   double mean_return = 0;
@@ -84,6 +96,10 @@ class Trainer {
   // Publishes progress gauges (env steps, updates, returns, steps/s) into `metrics`, which must
   // outlive the trainer. Optional.
   void set_metrics(common::MetricsRegistry* metrics);
+
+  // Trains on the labeller's rewards instead of the task's (the env must have a pose); the CSV
+  // keeps the task return in `return` and adds the R_S sum. Optional; must outlive the trainer.
+  void set_labeler(EpisodeLabeler* labeler);
 
   // Restores the checkpoint (and buffer) in work_dir. Throws std::runtime_error if there is none
   // or it does not fit.
@@ -121,6 +137,9 @@ class Trainer {
   std::vector<float> ep_obs_;
   std::vector<float> ep_action_;
   std::vector<float> ep_reward_;
+  std::vector<float> ep_pose_;        // with a labeller: (t + 1) pose rows
+  std::vector<float> ep_train_reward_;  // with a labeller: the rewards trained on
+  EpisodeLabeler* labeler_ = nullptr;
   double ep_return_ = 0;
   bool terminated_ = false;
   double last_return_ = 0;

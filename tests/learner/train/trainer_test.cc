@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -26,6 +27,8 @@ class PointMass : public Env {
     t_ = 0;
     Write(obs);
   }
+  int pose_dim() const override { return 1; }
+  void WritePose(std::span<float> pose) const override { pose[0] = static_cast<float>(x_); }
   StepResult Step(std::span<const float> action, std::span<float> obs) override {
     v_ += 0.1 * action[0];
     x_ += 0.1 * v_;
@@ -165,6 +168,58 @@ TEST(TrainerTest, AShutdownRequestStopsTheRunWithACheckpoint) {
   again.Resume();
   EXPECT_EQ(again.agent().num_updates(), trainer.agent().num_updates());
   EXPECT_EQ(again.Run().env_steps, 61);
+  std::filesystem::remove_all(dir);
+}
+
+// Adds 1 per step to the task reward and reports the sum of the poses as "R_S".
+class PlusOne : public EpisodeLabeler {
+ public:
+  double Label(uint64_t episode, std::span<const float> poses, std::span<const float> task_reward,
+               std::span<float> reward) override {
+    EXPECT_EQ(poses.size(), task_reward.size() + 1);
+    episodes.push_back(episode);
+    for (size_t t = 0; t < task_reward.size(); ++t) reward[t] = task_reward[t] + 1.0f;
+    double sum = 0;
+    for (float p : poses) sum += p;
+    return sum;
+  }
+  std::vector<uint64_t> episodes;
+};
+
+TEST(TrainerTest, ALabellerSetsTheTrainingRewardsWhileTheCsvKeepsTheTaskReturn) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto dir = TempDir("flam_trainer_labeller");
+  PointMass env;
+  TrainLocalConfig cfg = TinyConfig(dir, 60);
+  cfg.eval_episodes = 0;
+  Trainer trainer(cfg, env);
+  PlusOne labeller;
+  trainer.set_labeler(&labeller);
+  trainer.Run();
+  EXPECT_EQ(labeller.episodes, (std::vector<uint64_t>{0, 1, 2}));
+  const common::CsvTable train = common::ReadCsv(dir / "train.csv");
+  ASSERT_EQ(train.rows.size(), 3u);
+  for (const auto& row : train.rows) {
+    // 20 steps of task reward -x^2 < 0; trained on it + 1 per step.
+    EXPECT_LT(row[train.Column("return")], 0);
+    EXPECT_NEAR(row[train.Column("train_return")], row[train.Column("return")] + 20, 1e-3);
+    EXPECT_TRUE(std::isfinite(row[train.Column("stab_return")]));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrainerTest, WithoutALabellerTheStabilizingColumnsAreEmptyAndTheTrainReturnIsTheReturn) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto dir = TempDir("flam_trainer_nolabeller");
+  PointMass env;
+  TrainLocalConfig cfg = TinyConfig(dir, 20);
+  cfg.eval_episodes = 0;
+  Trainer trainer(cfg, env);
+  trainer.Run();
+  const common::CsvTable train = common::ReadCsv(dir / "train.csv");
+  ASSERT_EQ(train.rows.size(), 1u);
+  EXPECT_TRUE(std::isnan(train.rows[0][train.Column("stab_return")]));
+  EXPECT_DOUBLE_EQ(train.rows[0][train.Column("train_return")], train.rows[0][train.Column("return")]);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,82 @@
+// FLAM's training reward in flam-train-local (no DDS): each finished episode is cut into segments
+// of segment_steps steps as an actor would publish them (never spanning episodes), every segment is
+// labelled by the stabilizing-reward library exactly as the reward service labels it (same prior,
+// Eqs. 3-5 and 7, the same per-segment noise seed for actor 0), and the learner's reward is
+// R_T + lambda * q / l_e * R_S. lambda 0 is plain TD-MPC2 (nothing is labelled unless stab_metrics
+// asks for R_S to be logged).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "common/config.h"
+#include "learner/train/trainer.h"
+#include "reward_service/prior/motion_prior.h"
+#include "reward_service/reward/segment_labeler.h"
+#include "reward_service/reward/stabilizing_reward.h"
+#include "reward_service/service/reward_config.h"
+
+namespace flam::learner {
+
+// The FLAM keys of flam-train-local's config (top level: lambda, segment_steps; the prior and the
+// Eq. 3-7 constants under `reward:`, as in the run file).
+struct FlamRewardSettings {
+  // `reward:` — the same keys as the run file's reward section (prior, Eq. 3-7 constants).
+  struct Reward {
+    // The reward service's DDIM step count, so both label alike.
+    reward::PriorOptions prior = [] {
+      reward::PriorOptions p;
+      p.sample_steps = reward::kServiceSampleSteps;
+      return p;
+    }();
+    reward::RewardConfig equations;
+    template <class V>
+    void Visit(V& v) {
+      v.Section("prior", prior);
+      equations.Visit(v);
+    }
+  };
+  double lambda = 0;  // < 0: the task's value (Table I); 0: plain TD-MPC2
+  bool stab_metrics = false;  // label with lambda 0 too, to log R_S (not trained on)
+  int segment_steps = 145;
+  Reward reward;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("lambda", lambda,
+            "Eq. 7 lambda: 0 trains plain TD-MPC2 (the default), < 0 takes the task's value "
+            "(paper Table I: 1, or 0.5 for crawl/sit_simple/sit_hard)",
+            common::Range<double>{-1, 100});
+    v.Field("stab_metrics", stab_metrics,
+            "compute and log R_S (train.csv stab_return) also when lambda is 0; the training "
+            "reward stays R_T");
+    v.Field("segment_steps", segment_steps, "steps per labelled segment (l_s)",
+            common::Range<int>{1, 100000});
+    v.Section("reward", reward);
+  }
+};
+
+class FlamEpisodeLabeler final : public EpisodeLabeler {
+ public:
+  // Throws common::ConfigError when the task has no Eq. 7 constants, reward::ModelFileError for a
+  // bad prior.
+  FlamEpisodeLabeler(const FlamRewardSettings& settings, const std::string& task_id,
+                     int max_episode_steps, uint64_t run_seed);
+  ~FlamEpisodeLabeler() override;
+
+  double Label(uint64_t episode, std::span<const float> poses, std::span<const float> task_reward,
+               std::span<float> reward) override;
+
+  const reward::TaskRewardParams& params() const { return params_; }
+  std::string prior_version() const;
+
+ private:
+  FlamRewardSettings settings_;
+  reward::TaskRewardParams params_;
+  uint64_t run_seed_;
+  std::unique_ptr<reward::MotionPrior> prior_;
+  std::unique_ptr<reward::SegmentLabeler> labeler_;
+};
+
+}  // namespace flam::learner

@@ -215,8 +215,8 @@ class PackageTask : public HumanoidTask {
 };
 
 // Basketball (basketball.py): catch the ball thrown at the robot, then throw it into the hoop;
-// 500 steps. Catch: 0.5 stand_reward small_control + 0.5 proximity. From the first contact of the
-// ball with anything on (the floor included): 0.15 stand_reward small_control + 0.05 proximity +
+// 500 steps. Catch: 0.5 stand_reward small_control + 0.5 proximity. From the ball's first contact
+// with anything (the floor included) on, throw: 0.15 stand_reward small_control + 0.05 proximity +
 // 0.8 tol(|ball - hoop|, 0, margin 7, linear). +1000 within 5 cm of the hoop centre.
 class BasketballTask : public HumanoidTask {
  public:

@@ -41,7 +41,8 @@ int RunProcess(std::string_view name, int argc, char** argv, CLI::App& app,
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help / --version exit 0; every command-line error exits 2 (CLI11's own codes vary).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     InitLogging(name, flags.log_level);

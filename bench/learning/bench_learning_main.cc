@@ -16,8 +16,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -68,11 +68,11 @@ std::vector<std::string> SplitList(const std::string& s) {
 pid_t Start(const Run& run, const fs::path& exe, const std::string& config,
             const std::vector<std::string>& sets) {
   fs::create_directories(run.dir);
-  std::vector<std::string> args = {exe.string(), "--task",  run.task, "--work-dir",
-                                   run.dir.string(), "--lambda", run.method.lambda,
-                                   "--set", "seed=" + std::to_string(run.seed),
-                                   // R_S is measured for plain TD-MPC2 too (logged, not trained on).
-                                   "--set", "stab_metrics=true"};
+  std::vector<std::string> args = {
+      exe.string(), "--task", run.task, "--work-dir", run.dir.string(), "--lambda",
+      run.method.lambda, "--set", "seed=" + std::to_string(run.seed),
+      // R_S is measured for plain TD-MPC2 too (logged, not trained on).
+      "--set", "stab_metrics=true"};
   if (!config.empty()) args.insert(args.end(), {"--config", config});
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   if (fs::exists(run.dir / "checkpoint.pt")) args.emplace_back("--resume");
@@ -168,7 +168,8 @@ int main(int argc, char** argv) {
   CLI::App app{"FLAM vs plain TD-MPC2 learning curves through flam-train-local (PNG + JSON)"};
   common::ProcessFlags flags;
   common::AddProcessFlags(app, flags, /*with_transport=*/false);
-  std::string tasks_text = "h1-stand-v0,h1-walk-v0", seeds_text = "1,2,3", out = "bench-results/learning";
+  std::string tasks_text = "h1-stand-v0,h1-walk-v0", seeds_text = "1,2,3",
+              out = "bench-results/learning";
   std::string exe, methods_text = "flam,tdmpc2", reach_text;
   int jobs = 2;
   int64_t eval_freq = 2000;
@@ -232,8 +233,9 @@ int main(int argc, char** argv) {
       std::vector<std::string> sets = flags.overrides;
       sets.push_back("eval_freq=" + std::to_string(eval_freq));
       complete = RunAll(runs, jobs, exe, flags.config_path, sets);
-      spdlog::info("runs {} after {:.0f} s", complete ? "finished" : "interrupted",
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+      spdlog::info(
+          "runs {} after {:.0f} s", complete ? "finished" : "interrupted",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     }
 
     // Summary and plot over the finished runs.
@@ -319,7 +321,8 @@ int main(int argc, char** argv) {
           rs_last.push_back(bench::PerStepMean(csv, "stab_return", last_from, last_to));
           rt_last.push_back(bench::PerStepMean(csv, "return", last_from, last_to));
         }
-        mj["last_interval"] = {{"from_step", last_from}, {"to_step", last_to},
+        mj["last_interval"] = {{"from_step", last_from},
+                               {"to_step", last_to},
                                {"r_s_per_step", MeanStd(rs_last)},
                                {"r_t_per_step", MeanStd(rt_last)}};
         tj["methods"][m.name] = mj;
@@ -334,8 +337,9 @@ int main(int argc, char** argv) {
         tj["flam_minus_tdmpc2"] = {
             {"final_return", NumberOrNull(f["final_return"]["mean"].get<double>() -
                                           p["final_return"]["mean"].get<double>())},
-            {"area_under_curve", NumberOrNull(f["area_under_curve_mean_return"]["mean"].get<double>() -
-                                              p["area_under_curve_mean_return"]["mean"].get<double>())}};
+            {"area_under_curve",
+             NumberOrNull(f["area_under_curve_mean_return"]["mean"].get<double>() -
+                          p["area_under_curve_mean_return"]["mean"].get<double>())}};
       }
       summary["tasks"][task] = tj;
     }

@@ -37,7 +37,7 @@ struct FlamRewardSettings {
       equations.Visit(v);
     }
   };
-  double lambda = 0;  // < 0: the task's value (Table I); 0: plain TD-MPC2
+  double lambda = 0;          // < 0: the task's value (Table I); 0: plain TD-MPC2
   bool stab_metrics = false;  // label with lambda 0 too, to log R_S (not trained on)
   int segment_steps = 145;
   Reward reward;

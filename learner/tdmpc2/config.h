@@ -152,8 +152,9 @@ struct TdMpc2Config : HeadSettings, MppiSettings {
             "evaluate only the 2 sampled Q heads (same math, fewer FLOPs)");
     v.Field("share_first_layer", share_first_layer,
             "planning: compute the latent part of the t=0 first layer once (same math)");
-    v.Field("encode_once", encode_once,
-            "update: one encoder pass over obs[0..H] (same math; slower with autograd, see README)");
+    v.Field(
+        "encode_once", encode_once,
+        "update: one encoder pass over obs[0..H] (same math; slower with autograd, see README)");
 
     v.Choice("device", device, "torch device", {"cpu", "cuda"});
     v.Field("threads", threads, "torch intra-op threads (0: all usable cores)",

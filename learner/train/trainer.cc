@@ -22,9 +22,9 @@ constexpr uint64_t kStreamTrainEpisode = 12;
 constexpr uint64_t kStreamEvalEpisode = 13;
 
 const std::vector<std::string> kTrainColumns = {
-    "step",        "episode",          "return",       "length",     "terminated",
-    "updates",     "consistency_loss", "reward_loss",  "value_loss", "total_loss",
-    "grad_norm",   "pi_loss",          "pi_grad_norm", "pi_entropy", "pi_scale",
+    "step",        "episode",          "return",       "length",      "terminated",
+    "updates",     "consistency_loss", "reward_loss",  "value_loss",  "total_loss",
+    "grad_norm",   "pi_loss",          "pi_grad_norm", "pi_entropy",  "pi_scale",
     "steps_per_s", "elapsed_s",        "stab_return",  "train_return"};
 const std::vector<std::string> kEvalColumns = {"step",        "episode",  "mean_return",
                                                "mean_length", "episodes", "elapsed_s"};
@@ -239,15 +239,15 @@ void Trainer::EpisodeBoundary() {
     const std::vector<float>* train_reward = &ep_reward_;
     if (labeler_) {
       ep_train_reward_.resize(ep_reward_.size());
-      stab_return = labeler_->Label(static_cast<uint64_t>(episode_), ep_pose_, ep_reward_,
-                                    ep_train_reward_);
+      stab_return =
+          labeler_->Label(static_cast<uint64_t>(episode_), ep_pose_, ep_reward_, ep_train_reward_);
       train_return = 0;
       for (const float r : ep_train_reward_) train_return += r;
       train_reward = &ep_train_reward_;
     }
     // The reference adds the finished episode here, at the start of the next loop iteration.
-    buffer_->AddEpisode({0, 0, static_cast<uint64_t>(episode_)}, ep_obs_, ep_action_,
-                        *train_reward, terminated_, !terminated_);
+    buffer_->AddEpisode({0, 0, static_cast<uint64_t>(episode_)}, ep_obs_, ep_action_, *train_reward,
+                        terminated_, !terminated_);
     last_return_ = ep_return_;
     const UpdateStats& s = last_stats_;
     logs_->train->Row({static_cast<double>(step_), static_cast<double>(episode_), ep_return_,

@@ -137,7 +137,7 @@ class Trainer {
   std::vector<float> ep_obs_;
   std::vector<float> ep_action_;
   std::vector<float> ep_reward_;
-  std::vector<float> ep_pose_;        // with a labeller: (t + 1) pose rows
+  std::vector<float> ep_pose_;          // with a labeller: (t + 1) pose rows
   std::vector<float> ep_train_reward_;  // with a labeller: the rewards trained on
   EpisodeLabeler* labeler_ = nullptr;
   double ep_return_ = 0;

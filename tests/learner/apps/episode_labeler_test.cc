@@ -13,7 +13,8 @@ struct Episode {
   std::vector<float> poses, task_reward;
 };
 
-// Zero-action steps of h1-stand-v0 until the robot falls (at most 300): poses s_0..s_T and task rewards.
+// Zero-action steps of h1-stand-v0 until the robot falls (at most 300): poses s_0..s_T and task
+// rewards.
 Episode ZeroActionEpisode() {
   SimEnvAdapter env(sim::MakeEnv("h1-stand-v0"));
   std::vector<float> obs(env.obs_dim()), action(env.action_dim(), 0.0f), pose(env.pose_dim());
@@ -52,8 +53,8 @@ TEST(FlamEpisodeLabelerTest, LabelsSegmentsAsTheRewardServiceWouldWithEquationSe
   reward::SegmentLabeler direct(*prior, settings.reward.equations);
   const int n = std::min(kSeg, steps - kSeg);
   reward::SegmentRequest req;
-  req.pose = std::span<const float>(e.poses).subspan(kSeg * msg::kRobotPoseDim,
-                                                     static_cast<size_t>(n + 1) * msg::kRobotPoseDim);
+  req.pose = std::span<const float>(e.poses).subspan(
+      kSeg * msg::kRobotPoseDim, static_cast<size_t>(n + 1) * msg::kRobotPoseDim);
   req.task_reward = std::span<const float>(e.task_reward).subspan(kSeg, static_cast<size_t>(n));
   req.n_steps = n;
   req.params = labeler.params();
@@ -61,11 +62,13 @@ TEST(FlamEpisodeLabelerTest, LabelsSegmentsAsTheRewardServiceWouldWithEquationSe
   std::vector<reward::SegmentLabels> out;
   direct.Label({&req, 1}, out);
   for (int t = 0; t < n; ++t) {
-    ASSERT_FLOAT_EQ(reward[static_cast<size_t>(kSeg + t)], out[0].reward[static_cast<size_t>(t)]) << t;
+    ASSERT_FLOAT_EQ(reward[static_cast<size_t>(kSeg + t)], out[0].reward[static_cast<size_t>(t)])
+        << t;
     // Eq. 7: R = R_T + lambda * q / l_e * R_S.
     const double q = labeler.params().q;
     ASSERT_NEAR(reward[static_cast<size_t>(kSeg + t)],
-                e.task_reward[static_cast<size_t>(kSeg + t)] + q / 1000.0 * out[0].stab_reward[static_cast<size_t>(t)],
+                e.task_reward[static_cast<size_t>(kSeg + t)] +
+                    q / 1000.0 * out[0].stab_reward[static_cast<size_t>(t)],
                 1e-5);
   }
 }
@@ -88,7 +91,8 @@ TEST(FlamEpisodeLabelerTest, LambdaZeroKeepsTheTaskRewardExactlyAndStillMeasures
 TEST(FlamEpisodeLabelerTest, ATaskWithoutEquationSevenConstantsIsAConfigError) {
   FlamRewardSettings settings;
   settings.lambda = -1;
-  EXPECT_THROW(FlamEpisodeLabeler(settings, "dmc-cartpole-swingup-v0", 500, 1), common::ConfigError);
+  EXPECT_THROW(FlamEpisodeLabeler(settings, "dmc-cartpole-swingup-v0", 500, 1),
+               common::ConfigError);
 }
 
 }  // namespace

@@ -219,7 +219,8 @@ TEST(TrainerTest, WithoutALabellerTheStabilizingColumnsAreEmptyAndTheTrainReturn
   const common::CsvTable train = common::ReadCsv(dir / "train.csv");
   ASSERT_EQ(train.rows.size(), 1u);
   EXPECT_TRUE(std::isnan(train.rows[0][train.Column("stab_return")]));
-  EXPECT_DOUBLE_EQ(train.rows[0][train.Column("train_return")], train.rows[0][train.Column("return")]);
+  EXPECT_DOUBLE_EQ(train.rows[0][train.Column("train_return")],
+                   train.rows[0][train.Column("return")]);
   std::filesystem::remove_all(dir);
 }
 

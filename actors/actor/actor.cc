@@ -103,6 +103,7 @@ struct Actor::Impl {
   common::Counter& env_errors;
   common::Counter& weights_applied;
   common::Gauge& weights_latency_ms;
+  common::Gauge& weights_wait_ms;
   common::Gauge& queue_depth;
   common::Gauge& weights_version_gauge;
 
@@ -132,6 +133,10 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
       weights_applied(status::StatusCounter(r, "weights_applied", "weights versions swapped in")),
       weights_latency_ms(status::StatusGauge(r, names::kWeightsLatencyMs,
                                              "newest weights: learner publish -> applied, ms")),
+      weights_wait_ms(status::StatusGauge(
+          r, "weights_wait_ms",
+          "subscribing -> first weights received, ms (-1: none yet); for a restarted actor, how "
+          "long it waited for the newest version")),
       queue_depth(status::StatusGauge(r, names::kQueueDepth, "segments waiting for the writer")),
       weights_version_gauge(status::StatusGauge(r, "weights_version", "newest weights applied")),
       queue(static_cast<size_t>(c.actor.queue_segments)),
@@ -175,6 +180,7 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
 
 void Actor::Impl::Collect() {
   queue_depth.Set(static_cast<double>(queue.size()));
+  weights_wait_ms.Set(static_cast<double>(receiver->first_weights_ms()));
   status::SetRejections(registry, receiver->Rejections());
 }
 
@@ -210,6 +216,11 @@ void Actor::Impl::ApplyWeights(std::unique_ptr<PolicySet> set) {
     weights_latency_ms.Set(static_cast<double>(now - set->send_time_ns) * 1e-6);
   }
   const uint32_t version = set->version;
+  if (!policy) {
+    spdlog::info("actor {}: first weights: version {}{}, received {} ms after subscribing", a.id,
+                 version, set->act_randomly ? " (learner seeding: random actions)" : "",
+                 receiver->first_weights_ms());
+  }
   receiver->Retire(std::move(policy));
   policy = std::move(set);
   weights_applied.Add();

@@ -18,7 +18,7 @@ struct ActorSettings {
   int segment_steps = 145;       // l_s: transitions per segment (DESIGN.md)
   int queue_segments = 16;       // bounded queue between the stepping loop and the writer thread
   int threads = 1;               // torch threads for acting (many actors share a host's cores)
-  std::string assets_dir;        // Humanoid-Bench assets (needed by h1hand-* tasks)
+  std::string assets_dir;        // Humanoid-Bench assets; "": the built-in models
   int64_t max_env_steps = 0;     // stop after this many env steps (0: run until stopped)
   double max_steps_per_s = 100;  // pace: at most this many steps per second (0: unpaced)
   uint64_t episode_id_base = 0;  // first episode id (0: from the clock, see actor.h)
@@ -40,7 +40,9 @@ struct ActorSettings {
     v.Field("queue_segments", queue_segments, "segments queued for the writer thread at most",
             Range<int>{1, 4096});
     v.Field("threads", threads, "torch threads used for acting", Range<int>{1, 1024});
-    v.Field("assets_dir", assets_dir, "Humanoid-Bench assets directory (h1hand tasks)");
+    v.Field("assets_dir", assets_dir,
+            "Humanoid-Bench assets directory, to run on its own models (empty: the built-in "
+            "models, which cover every task)");
     v.Field("max_env_steps", max_env_steps, "stop after this many env steps (0: never)",
             Range<int64_t>{0, int64_t{1} << 50});
     v.Field("max_steps_per_s", max_steps_per_s,

@@ -136,6 +136,11 @@ void WeightsReceiver::Accept(const msg::PolicyWeights& w) {
     return;
   }
   newest_ = version;
+  if (first_weights_ms_.load() < 0) {
+    first_weights_ms_ = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::steady_clock::now() - created_)
+                            .count();
+  }
   std::lock_guard lock(mu_);
   if (pending_) retired_.push_back(std::move(pending_));  // never picked up: superseded
   pending_ = std::move(set);

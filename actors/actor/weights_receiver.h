@@ -68,6 +68,9 @@ class WeightsReceiver {
 
   // Newest version accepted (0: none yet).
   uint32_t newest_version() const { return newest_.load(); }
+  // Milliseconds from this receiver's creation (subscribing) to the first accepted weights, or -1
+  // before any: how long a (re)started actor waits for the learner's newest weights.
+  int64_t first_weights_ms() const { return first_weights_ms_.load(); }
   // Rejected samples: the transport's validation and this receiver's own checks.
   transport::RejectionCounts Rejections() const;
 
@@ -81,6 +84,8 @@ class WeightsReceiver {
   transport::Reader<msg::PolicyWeights> reader_;
   transport::RejectionCounter rejections_;
   std::atomic<uint32_t> newest_{0};
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
+  std::atomic<int64_t> first_weights_ms_{-1};
   std::atomic<bool> stop_{false};
 
   std::mutex mu_;  // guards the two below

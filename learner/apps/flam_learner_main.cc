@@ -25,8 +25,7 @@ int main(int argc, char** argv) {
     if (!run_dir.empty()) overrides.push_back("learner.run_dir=" + run_dir);
     if (resume) overrides.push_back("learner.resume=true");
     if (lambda_opt->count() > 0) overrides.push_back("learner.lambda=" + std::to_string(lambda));
-    flam::learner::LearnerProcessConfig config;
-    flam::common::LoadConfig(config, flags.config_path, overrides);
+    auto config = flam::learner::LoadLearnerConfig(flags.config_path, overrides);
     if (flags.print_config) {
       std::cout << flam::common::DumpConfig(config, true);
       return 0;

@@ -5,6 +5,7 @@ flam_library(flam_learner_service
   SOURCES
     checkpoint_store.cc
     ingest.cc
+    learner_config.cc
     learner_service.cc
     plot_trigger.cc
     run_log.cc

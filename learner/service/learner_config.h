@@ -2,12 +2,14 @@
 // learner/tdmpc2/config.h, flat, plus the process's own), and the `run` and `transport` sections
 // every process reads. The other processes' sections are ignored.
 //
-// The defaults are the README's main job: h1-stand-v0 (run.task) with a small model on the CPU and
-// a step budget that a 2-core machine finishes in minutes (measured in the README section).
+// The defaults are sized for a CPU without a GPU: the small custom model of MainJobAgent and a
+// modest step budget. The main job (deploy/main-job.yaml, what `deploy/flam run` starts without
+// --config) adds its shorter seed phase and the actors' pacing to these.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/config.h"
 #include "common/run_config.h"
@@ -37,10 +39,12 @@ struct LearnerSettings {
   int recent_returns = 20;
   double open_piece_timeout_s = 600;  // an episode piece not extended this long is dropped
 
-  // The TD-MPC2 settings of the main job: the reference's 1M size at about half its widths (2
-  // encoder layers, encoder 128 / MLPs 256 / latent 64 / 2 Q heads against 256 / 384 / 128 / 2,
-  // TDMPC2.md §1), batches of 128 (reference 256), one torch thread (the actors and the reward
-  // service share the cores); everything else as the reference.
+  // The learner's default TD-MPC2 settings (the main job's): the reference's 1M size at about half
+  // its widths (2 encoder layers, encoder 128 / MLPs 256 / latent 64 / 2 Q heads against 256 /
+  // 384 / 128 / 2, TDMPC2.md §1), batches of 128 (reference 256), one torch thread (the actors and
+  // the reward service share the cores); everything else as the reference. The widths are
+  // defaults of model_size "custom" only: LoadLearnerConfig drops them when the run file or an
+  // override picks a preset (model_size: "5"), so that the preset's widths apply.
   static TdMpc2Config MainJobAgent() {
     TdMpc2Config c;
     c.model_size = "custom";
@@ -114,5 +118,12 @@ struct LearnerProcessConfig {
     for (const char* other : {"actor", "reward", "launch"}) v.Ignore(other);
   }
 };
+
+// Loads flam-learner's config from `yaml_path` ("" for none) and the overrides (key=value, in
+// order). With model_size left at "custom" the result has MainJobAgent's widths wherever the file
+// and overrides set none; with a preset it has the preset's widths except the ones the file or
+// overrides set explicitly. Throws common::ConfigError naming the key.
+LearnerProcessConfig LoadLearnerConfig(const std::string& yaml_path,
+                                       const std::vector<std::string>& overrides);
 
 }  // namespace flam::learner

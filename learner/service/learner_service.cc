@@ -5,6 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -33,6 +35,8 @@ constexpr uint64_t kStreamAgent = 31;  // network init, policy noise, replay sam
 constexpr size_t kTakeBatch = 8;
 constexpr auto kTakeTimeout = std::chrono::milliseconds(200);
 constexpr auto kFinalAckTimeout = std::chrono::milliseconds(3000);
+// The newest weights version written to the topic, kept beside the checkpoints (see Resume).
+constexpr const char* kPublishedVersionFile = "published_version";
 
 double SteadyS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -67,6 +71,8 @@ struct LearnerService::Impl {
        common::MetricsRegistry& r);
 
   void Resume();
+  uint32_t ReadPublishedVersion() const;
+  void SavePublishedVersion(uint32_t published) const;  // weights thread
   void Checkpoint();
   void IngestLoop();
   void Ingest(msg::LabelledSegment& s, double now_s);
@@ -240,11 +246,45 @@ void LearnerService::Impl::Resume() {
   eval_episodes.Add(static_cast<uint64_t>(counter("eval_episodes")));
   duplicates.Add(static_cast<uint64_t>(counter("duplicates")));
   gaps.Add(static_cast<uint64_t>(counter("gaps")));
-  weights_version_gauge.Set(version);
   spdlog::info(
       "resumed from {}: {} updates, {} env steps ingested, weights version {}, {} "
       "transitions in the replay buffer",
       newest->string(), updates, ingested, version.load(), buffer->Stats().transitions);
+  // Versions published after this checkpoint (before the crash) are what the actors hold, and an
+  // actor takes only versions newer than its own: continue above them, or the actors would ignore
+  // the resumed learner's weights until it caught up.
+  if (const uint32_t published = ReadPublishedVersion(); published > version) {
+    spdlog::info("weights versions continue after {}, the newest published before the restart",
+                 published);
+    version = published;
+  }
+  weights_version_gauge.Set(version);
+}
+
+uint32_t LearnerService::Impl::ReadPublishedVersion() const {
+  std::ifstream in(run_dir / kPublishedVersionFile);
+  uint64_t v = 0;
+  if (!(in >> v) || v > std::numeric_limits<uint32_t>::max())
+    return 0;  // none yet, or unreadable: the checkpoint's counts
+  return static_cast<uint32_t>(v);
+}
+
+void LearnerService::Impl::SavePublishedVersion(uint32_t published) const {
+  const auto path = run_dir / kPublishedVersionFile;
+  const auto tmp = run_dir / (std::string(kPublishedVersionFile) + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << published << "\n";
+    if (!out.flush()) {
+      common::WarnOnce("learner.published_version",
+                       "cannot write " + tmp.string() +
+                           "; a resumed learner may reuse weights versions published after its "
+                           "checkpoint");
+      return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
 }
 
 void LearnerService::Impl::Checkpoint() {
@@ -454,6 +494,7 @@ void LearnerService::Impl::WeightsLoop() {
       common::WarnOnce("learner.weights_blocked",
                        "an actor did not take weights in time; the next version replaces them");
     }
+    SavePublishedVersion(p->version);
     spdlog::debug("published weights version {} ({} updates{})", p->version, p->updates,
                   p->act_randomly ? ", act randomly" : "");
   }

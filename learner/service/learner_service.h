@@ -16,7 +16,9 @@
 //
 // Weights versions count from 1. Version 1 goes out at start, before any update, with act_randomly
 // set: actors learn the model spec and act randomly until a version without it (the first after
-// the seed burst). A resumed learner continues its version, update and replay counters.
+// the seed burst). A resumed learner continues its update and replay counters, and its versions
+// above every version it published before (run_dir/published_version, rewritten on every
+// publication), since actors take only versions newer than the one they hold.
 //
 // Checkpoints (checkpoint_store.h): the agent (model, optimisers, RNGs), the replay buffer's
 // complete episodes, and the counters and de-duplication state, into run_dir/checkpoints every

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "idl/transport/host_network.h"
 
 namespace flam::transport::fastdds {
@@ -75,6 +77,16 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
     remote.metatrafficUnicastLocatorList.push_back(UdpLocator(server.ip, server.port));
     builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
     builtin.discovery_config.m_DiscoveryServers.push_back(remote);
+    // A server on this host answers the clients of this host through 127.0.0.1: Fast DDS sends to
+    // a local address over loopback when its own transport allows it, and fast-discovery-server's
+    // whitelists nothing. A client bound to another interface alone never hears it (measured on a
+    // veth pair between network namespaces, tests/system/two_hosts_test.cc), so it listens on
+    // loopback too; what it announces stays the interface's address.
+    const bool server_here = std::ranges::any_of(
+        ListInterfaces(), [&](const HostInterface& i) { return i.ipv4 == server.ip; });
+    if (server_here && !udp->interfaceWhiteList.empty() && local_ip != "127.0.0.1") {
+      udp->interfaceWhiteList.push_back("127.0.0.1");
+    }
   }
 
   if (!config.multicast) {

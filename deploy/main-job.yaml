@@ -1,0 +1,25 @@
+# The main job: the run file `deploy/flam run` (and `up`) use when no --config is given. One learner,
+# one reward service and 2 actors on h1-stand-v0 with the learner's default small model, on the CPU,
+# sized so that a 2-core machine without a GPU finishes in about 10-15 minutes and that most of the
+# episodes the learner logs were acted by a learned policy (log.csv: policy_version > 1).
+#
+# Two settings deviate from what a real run gets by default (a run file without them):
+#  - learner.seed_steps 1000 instead of the reference's max(1000, 5 x episode length) = 5000 for
+#    h1-stand: 1000 random-action steps, then a burst of 1000 updates (the reference rule would
+#    spend two thirds of the budget on the seed phase);
+#  - actor.max_steps_per_s 8 instead of 100: the two actors together step at 16 env steps/s, about
+#    what one learner thread consumes at 1 update per env step (~60 ms per update here). Faster
+#    actors are held back by back-pressure anyway, but only after every DDS history and queue
+#    between them and the learner is full (hundreds of segments per actor), so the learner would
+#    then train on data acted by weights minutes old; paced, the data it ingests are seconds old.
+# Everything else is the processes' defaults (print them with
+# `build/bin/flam-learner --config deploy/main-job.yaml --print-config`, likewise flam-actor and
+# flam-reward).
+run:
+  task: h1-stand-v0
+  seed: 1
+actor:
+  max_steps_per_s: 8
+learner:
+  steps: 8000       # env steps to ingest, then the final checkpoint, log.csv and learning curve
+  seed_steps: 1000

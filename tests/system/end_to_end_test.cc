@@ -1,0 +1,166 @@
+// The whole system on loopback, started by the launcher: `deploy/flam up` with 2 actors, the real
+// reward service and a learner with a tiny model. One run serves three checks of issue 6:
+//  1. end to end: segments reach the reward service, labelled segments reach the learner, updates
+//     run, every actor's weights version rises, and flam-top reports all four processes;
+//  2. bad input: a foreign process publishes garbage segments, a segment of an unknown task and
+//     weights of the wrong shape; each is rejected, counted under its reason, visible in
+//     `flam-top --once --json`, and the run goes on;
+//  3. kill -9 one actor: the run goes on; the restarted actor gets the newest weights within 2 s of
+//     subscribing and the learner accepts its segments (new episodes of that actor in log.csv).
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "common/csv.h"
+#include "tests/system/system_run.h"
+
+namespace flam::system_test {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr int kDomain = 121;
+constexpr auto kWait = 120s;     // generous: the suite runs beside other jobs on 2 cores
+constexpr int kSeedSteps = 300;  // TinyRunYaml's learner.seed_steps
+
+// Every process trains or acts with learned weights: past the seed burst, actors running.
+bool Trained(const Snapshot& s, int64_t min_actor_version) {
+  return s.Metric("learner", 0, "updates") > kSeedSteps && s.Alive("reward", 0) &&
+         s.Metric("reward", 0, "segments_in") > 0 && s.Metric("learner", 0, "segments_in") > 0 &&
+         s.WeightsVersion("actor", 0) >= min_actor_version &&
+         s.WeightsVersion("actor", 1) >= min_actor_version;
+}
+
+// The largest episode id of `actor` in the learner's log.csv (0 when it has none).
+uint64_t NewestEpisodeOf(const SystemRun& run, uint32_t actor) {
+  const auto path = run.run_dir() / "learner" / "log.csv";
+  const common::CsvTable table = common::ReadCsv(path);
+  const int actor_col = table.Column("actor"), episode_col = table.Column("episode");
+  uint64_t newest = 0;
+  for (const auto& row : table.rows) {
+    if (static_cast<uint32_t>(row[actor_col]) == actor) {
+      newest = std::max(newest, static_cast<uint64_t>(row[episode_col]));
+    }
+  }
+  return newest;
+}
+
+TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
+  SystemRun run("e2e", kDomain, TinyRunYaml());
+  const CommandResult up = run.Flam("up", {"--actors", "2"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  std::string last;
+
+  // 1. End to end.
+  const auto first = run.WaitFor(
+      4, [](const Snapshot& s) { return Trained(s, 2); }, kWait, &last);
+  ASSERT_TRUE(first.has_value()) << "the run never got past its seed burst:\n" << last;
+  // Version 1 is the learner's seed-phase announcement; actors past it act with learned weights.
+  const int64_t v0 = first->WeightsVersion("actor", 0), v1 = first->WeightsVersion("actor", 1);
+  const auto rising = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        return s.WeightsVersion("actor", 0) > v0 && s.WeightsVersion("actor", 1) > v1;
+      },
+      kWait, &last);
+  ASSERT_TRUE(rising.has_value()) << "the actors' weights versions did not rise:\n" << last;
+  EXPECT_EQ(rising->alive(), 4u) << rising->Dump();
+  for (const auto& [role, id] : {std::pair<std::string, uint32_t>{"learner", 0},
+                                 {"reward", 0},
+                                 {"actor", 0},
+                                 {"actor", 1}}) {
+    EXPECT_TRUE(rising->Alive(role, id)) << role << " " << id << " missing:\n" << rising->Dump();
+  }
+  EXPECT_GT(rising->Metric("reward", 0, "segments_labelled"), 0) << rising->Dump();
+  EXPECT_EQ(rising->json()["totals"]["rejected"], 0) << "nothing bad was sent yet";
+
+  // 2. Bad input from a foreign process.
+  for (const auto& [kind, readers] : {std::pair<std::string, int>{"garbage-segments", 1},
+                                      {"unknown-task-segment", 1},
+                                      {"wrong-shape-weights", 2}}) {
+    const CommandResult r =
+        run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
+                    {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind", kind,
+                     "--readers", std::to_string(readers)},
+                    60s);
+    ASSERT_EQ(r.exit_code, 0) << kind << ": " << r.output;
+  }
+  const int64_t updates_before = static_cast<int64_t>(rising->Metric("learner", 0, "updates"));
+  const auto rejected = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        return s.Metric("reward", 0, "rejected.size_mismatch", 0) >= 1 &&
+               s.Metric("reward", 0, "rejected.non_finite", 0) >= 1 &&
+               s.Metric("reward", 0, "rejected.format_version", 0) >= 1 &&
+               s.Metric("reward", 0, "rejected.unknown_task", 0) >= 1 &&
+               s.Metric("actor", 0, "rejected.wrong_shape", 0) >= 1 &&
+               s.Metric("actor", 1, "rejected.wrong_shape", 0) >= 1;
+      },
+      kWait, &last);
+  ASSERT_TRUE(rejected.has_value()) << "not every bad sample was counted:\n" << last;
+  EXPECT_EQ(rejected->Process("reward", 0)->value("rejected", 0.0), 4.0) << rejected->Dump();
+  EXPECT_EQ(rejected->json()["totals"]["rejected"], 6.0) << rejected->Dump();
+  EXPECT_EQ(rejected->Metric("learner", 0, "rejected.unknown_task", 0), 0)
+      << "the reward service must stop the unknown task's segment";
+  // The run goes on: more updates, and the actors took no foreign weights (version 1,000,000).
+  const auto goes_on = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        return s.Metric("learner", 0, "updates") > updates_before + 50 &&
+               s.WeightsVersion("actor", 0) > rising->WeightsVersion("actor", 0);
+      },
+      kWait, &last);
+  ASSERT_TRUE(goes_on.has_value()) << "the run stopped after the bad input:\n" << last;
+  EXPECT_LT(goes_on->WeightsVersion("actor", 0), 1'000'000);
+  EXPECT_LT(goes_on->WeightsVersion("actor", 1), 1'000'000);
+
+  // 3. kill -9 actor 1, then restart it.
+  const uint64_t episodes_before_kill = NewestEpisodeOf(run, 1);
+  ASSERT_GT(episodes_before_kill, 0u) << "actor 1 finished no episode before the kill";
+  ASSERT_TRUE(run.Kill9("actor-1"));
+  const auto without_1 = run.WaitFor(
+      3,
+      [&](const Snapshot& s) {
+        return !s.Alive("actor", 1) &&
+               s.Metric("learner", 0, "updates") > goes_on->Metric("learner", 0, "updates") + 50;
+      },
+      kWait, &last);
+  ASSERT_TRUE(without_1.has_value()) << "the run did not go on without actor 1:\n" << last;
+  const int64_t newest_before_restart = without_1->WeightsVersion("learner", 0);
+  const CommandResult scale = run.Flam("scale", {"--actors", "2"});
+  ASSERT_EQ(scale.exit_code, 0) << scale.output;
+  ASSERT_NE(scale.output.find("started actor-1"), std::string::npos) << scale.output;
+  const auto back = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        return s.Alive("actor", 1) && s.Metric("actor", 1, "weights_wait_ms") >= 0 &&
+               s.Metric("actor", 1, "segments_sent", 0) > 0;
+      },
+      kWait, &last);
+  ASSERT_TRUE(back.has_value()) << "the restarted actor 1 never got weights:\n" << last;
+  // Issue 6: the restarted actor receives the newest weights within 2 s (measured by the actor,
+  // from subscribing to the first weights accepted).
+  EXPECT_LT(back->Metric("actor", 1, "weights_wait_ms"), 2000) << back->Dump();
+  const std::regex first_weights(R"(actor 1: first weights: version (\d+))");
+  std::smatch m;
+  const std::string log = run.Log("actor-1");
+  std::string after_restart = log.substr(log.rfind("actor 1: first weights"));
+  ASSERT_TRUE(std::regex_search(after_restart, m, first_weights)) << log;
+  EXPECT_GE(std::stoll(m[1]), newest_before_restart)
+      << "the restarted actor started from older weights than the learner had published";
+  // Its segments are accepted: the learner logs episodes of the new actor-1 process (episode ids
+  // grow across restarts, actor.h).
+  const auto accepted = run.WaitFor(
+      4, [&](const Snapshot&) { return NewestEpisodeOf(run, 1) > episodes_before_kill; }, kWait,
+      &last);
+  EXPECT_TRUE(accepted.has_value()) << "no episode of the restarted actor reached log.csv";
+  EXPECT_EQ(accepted ? accepted->Metric("learner", 0, "rejected.wrong_shape", 0) : -1, 0);
+
+  const CommandResult down = run.Flam("down", {"--timeout", "30"});
+  EXPECT_EQ(down.exit_code, 0) << down.output;
+  EXPECT_EQ(down.output.find("killed"), std::string::npos) << "a process needed SIGKILL:\n"
+                                                           << down.output;
+}
+
+}  // namespace
+}  // namespace flam::system_test

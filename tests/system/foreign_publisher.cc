@@ -1,0 +1,116 @@
+// A foreign process for the system tests' bad-input checks: joins a run and publishes samples that
+// the run's processes must reject, count and survive, then waits for their acknowledgment and
+// exits.
+//   foreign_publisher --run R --domain D --dds V --kind KIND [--readers N] [--task ID]
+// KIND:
+//   garbage-segments      three TrajectorySegments that fail the transport's validation: sequence
+//                         lengths that do not match the size fields (size_mismatch), a NaN
+//                         observation (non_finite), another IDL version (format_version)
+//   unknown-task-segment  a well-formed segment of a task no reward constant exists for
+//                         (unknown_task at the reward service)
+//   wrong-shape-weights   well-formed PolicyWeights of the run's task for a 7-obs / 3-action model
+//                         (wrong_shape at every actor), with a version above any real one
+// Prints "published N" on success; exits 1 when no reader matched within 30 s.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+#include "idl/transport/transport.h"
+#include "tests/idl/test_samples.h"
+#include "tests/learner/service/process_test_support.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+namespace msg = flam::msg;
+namespace transport = flam::transport;
+
+// Foreign actor ids, far from the tests' real actors (0, 1, ...).
+constexpr uint32_t kForeignActor = 900;
+// A weights version no test run reaches, so that an actor would take these weights if it did not
+// check their shape.
+constexpr uint32_t kForeignVersion = 1'000'000;
+constexpr uint32_t kForeignLearner = 77;
+
+std::vector<msg::TrajectorySegment> GarbageSegments() {
+  using transport::testing::MakeSegment;
+  msg::TrajectorySegment short_obs = MakeSegment(kForeignActor, 0, 10, 51, 19);
+  short_obs.obs().resize(short_obs.obs().size() - 1);  // one float short of (n_steps + 1) x obs_dim
+  msg::TrajectorySegment nan_obs = MakeSegment(kForeignActor + 1, 0, 10, 51, 19);
+  nan_obs.obs()[3] = std::numeric_limits<float>::quiet_NaN();
+  msg::TrajectorySegment other_version = MakeSegment(kForeignActor + 2, 0, 10, 51, 19);
+  other_version.header().format_version(msg::kFormatVersion + 98);
+  return {short_obs, nan_obs, other_version};
+}
+
+msg::TrajectorySegment UnknownTaskSegment() {
+  msg::TrajectorySegment s = transport::testing::MakeSegment(kForeignActor + 3, 0, 10, 51, 19);
+  s.header().task_id("h1-juggle-v0");
+  s.eval(false);
+  return s;
+}
+
+msg::PolicyWeights WrongShapeWeights(const std::string& task) {
+  const flam::learner::ExportedPolicy exported = flam::testing::TinyExport(7, 3);
+  msg::PolicyWeights w;
+  w.learner_id(kForeignLearner);
+  w.header().format_version(msg::kFormatVersion);
+  w.header().policy_version(kForeignVersion);
+  w.header().task_id(task);
+  w.act_randomly(false);
+  w.model_spec(exported.model_spec);
+  w.tensor_numel(exported.tensor_numel);
+  w.data(exported.data);
+  return w;
+}
+
+template <class T>
+int Publish(std::shared_ptr<transport::Participant> participant, const std::vector<T>& samples,
+            int readers) {
+  transport::Writer<T> writer(std::move(participant));
+  if (!writer.WaitForReaders(readers, 30s)) {
+    std::cerr << "foreign_publisher: fewer than " << readers << " reader(s) matched in 30 s\n";
+    return 1;
+  }
+  for (const T& s : samples) {
+    while (!writer.WriteAsIs(s)) {
+    }
+  }
+  if (!writer.WaitForAcknowledgments(10s)) {
+    std::cerr << "foreign_publisher: not acknowledged within 10 s\n";
+    return 1;
+  }
+  std::cout << "published " << samples.size() << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"publishes samples a FLAM run must reject"};
+  transport::TransportConfig config;
+  std::string kind, task = "h1-stand-v0";
+  int readers = 1;
+  app.add_option("--run", config.run)->required();
+  app.add_option("--domain", config.domain)->required();
+  app.add_option("--dds", config.dds);
+  app.add_option("--kind", kind)
+      ->required()
+      ->check(CLI::IsMember({"garbage-segments", "unknown-task-segment", "wrong-shape-weights"}));
+  app.add_option("--readers", readers, "readers to wait for before publishing");
+  app.add_option("--task", task, "wrong-shape-weights: the run's task");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    auto participant = transport::Participant::Create(config);
+    if (kind == "garbage-segments") return Publish(participant, GarbageSegments(), readers);
+    if (kind == "unknown-task-segment") {
+      return Publish(participant, std::vector{UnknownTaskSegment()}, readers);
+    }
+    return Publish(participant, std::vector{WrongShapeWeights(task)}, readers);
+  } catch (const std::exception& e) {
+    std::cerr << "foreign_publisher: " << e.what() << "\n";
+    return 1;
+  }
+}

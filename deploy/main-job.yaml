@@ -1,14 +1,15 @@
 # The main job: the run file `deploy/flam run` (and `up`) use when no --config is given. One learner,
 # one reward service and 2 actors on h1-stand-v0 with the learner's default small model, on the CPU,
-# sized so that a 2-core machine without a GPU finishes in about 10-15 minutes and that most of the
-# episodes the learner logs were acted by a learned policy (log.csv: policy_version > 1).
+# sized so that a 2-core machine without a GPU finishes in about 10 minutes (measured: 8.5 min on a
+# 2-core machine that ran two other training jobs) and that the learned policy acts for most of the
+# run (log.csv: policy_version > 1 from the first episode after the seed burst on).
 #
 # Two settings deviate from what a real run gets by default (a run file without them):
 #  - learner.seed_steps 1000 instead of the reference's max(1000, 5 x episode length) = 5000 for
 #    h1-stand: 1000 random-action steps, then a burst of 1000 updates (the reference rule would
 #    spend two thirds of the budget on the seed phase);
-#  - actor.max_steps_per_s 8 instead of 100: the two actors together step at 16 env steps/s, about
-#    what one learner thread consumes at 1 update per env step (~60 ms per update here). Faster
+#  - actor.max_steps_per_s 8 instead of 100: the two actors together step at 16 env steps/s, below
+#    what one learner thread consumes at 1 update per env step (11-25 updates/s measured). Faster
 #    actors are held back by back-pressure anyway, but only after every DDS history and queue
 #    between them and the learner is full (hundreds of segments per actor), so the learner would
 #    then train on data acted by weights minutes old; paced, the data it ingests are seconds old.

@@ -19,8 +19,10 @@ flam_warnings(flam_system_test_support)
 set(FLAM_SYSTEM_TEST_EXES flam-actor flam-learner flam-reward flam-top foreign_publisher)
 
 flam_test(system_unit_tests
-  SOURCES systemd_units_test.cc
-  DEPS flam_system_test_support
+  SOURCES
+    profiles_test.cc
+    systemd_units_test.cc
+  DEPS flam_system_test_support fastrtps CycloneDDS::ddsc
   LABELS system
   TIMEOUT 120)
 add_dependencies(system_unit_tests ${FLAM_SYSTEM_TEST_EXES})

@@ -79,30 +79,6 @@ eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
   return {static_cast<int32_t>(s.count()), static_cast<uint32_t>((d - s).count())};
 }
 
-// Resource limits shared by writer and reader: `depth` samples per instance (the keep-last depth or
-// the keep-all bound) for up to max_instances keys.
-template <class Qos>
-void ApplyHistory(Qos& qos, const TopicSpec& spec, History kind, int depth) {
-  qos.history().kind =
-      kind == History::kKeepAll ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = depth;
-  qos.resource_limits().max_instances = spec.max_instances;
-  qos.resource_limits().max_samples_per_instance = depth;
-  qos.resource_limits().max_samples = spec.max_instances * depth;
-  qos.resource_limits().allocated_samples = depth;
-  qos.reliability().kind = spec.reliability == Reliability::kReliable
-                               ? dds::RELIABLE_RELIABILITY_QOS
-                               : dds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.reliability().max_blocking_time = ToDuration(spec.max_blocking_time);
-  qos.durability().kind = spec.durability == Durability::kTransientLocal
-                              ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
-                              : dds::VOLATILE_DURABILITY_QOS;
-  // Unbounded sequences: fastddsgen sizes them for 100 elements, so payloads must grow (DDS.md §2).
-  qos.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos.data_sharing().off();  // no /dev/shm files (see participant_qos.h)
-}
-
 class FastDdsParticipant;
 
 // Wake-up state of one reader, shared with its listener and the shutdown callback.
@@ -252,6 +228,8 @@ class FastDdsParticipant final : public ParticipantImpl {
 
   Vendor vendor() const override { return Vendor::kFastDds; }
 
+  // A type name cannot be parenthesised as a template argument.
+  // NOLINTBEGIN(bugprone-macro-parentheses)
 #define FLAM_FASTDDS_ENDPOINTS(Type)                                                          \
   std::unique_ptr<WriterImpl<Type>> CreateWriter(const TopicSpec& spec, Tag<Type>) override { \
     return std::make_unique<FastDdsWriter<Type>>(*this, spec);                                \
@@ -264,6 +242,7 @@ class FastDdsParticipant final : public ParticipantImpl {
   FLAM_FASTDDS_ENDPOINTS(msg::PolicyWeights)
   FLAM_FASTDDS_ENDPOINTS(msg::ProcessStatus)
 #undef FLAM_FASTDDS_ENDPOINTS
+  // NOLINTEND(bugprone-macro-parentheses)
 
   dds::Publisher* publisher() { return publisher_; }
   dds::Subscriber* subscriber() { return subscriber_; }
@@ -343,11 +322,7 @@ template <class T>
 FastDdsWriter<T>::FastDdsWriter(FastDdsParticipant& participant, const TopicSpec& spec)
     : participant_(participant), topic_name_(spec.name) {
   topic_ = participant_.AcquireTopic<T>(spec.name);
-  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
-  ApplyHistory(qos, spec, spec.writer_history, spec.writer_depth);
-  qos.reliable_writer_qos().times.heartbeatPeriod =
-      ToDuration(std::chrono::milliseconds(participant.config().heartbeat_ms));
-  qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  const dds::DataWriterQos qos = fastdds::MakeDataWriterQos(spec, participant.config());
   writer_ = participant_.publisher()->create_datawriter(topic_, qos, this,
                                                         dds::StatusMask::publication_matched());
   if (writer_ == nullptr) {
@@ -373,8 +348,7 @@ template <class T>
 FastDdsReader<T>::FastDdsReader(FastDdsParticipant& participant, const TopicSpec& spec)
     : participant_(participant), topic_name_(spec.name) {
   topic_ = participant_.AcquireTopic<T>(spec.name);
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  ApplyHistory(qos, spec, spec.reader_history, spec.reader_depth);
+  const dds::DataReaderQos qos = fastdds::MakeDataReaderQos(spec);
   dds::StatusMask mask = dds::StatusMask::data_available();
   mask << dds::StatusMask::subscription_matched();
   reader_ = participant_.subscriber()->create_datareader(topic_, qos, this, mask);

@@ -24,8 +24,29 @@ rtps::Locator_t UdpLocator(const std::string& ip, uint32_t port) {
   return locator;
 }
 
-eprosima::fastrtps::Duration_t MillisecondsDuration(int ms) {
-  return {ms / 1000, static_cast<uint32_t>(ms % 1000) * 1'000'000U};
+eprosima::fastrtps::Duration_t MillisecondsDuration(int64_t ms) {
+  return {static_cast<int32_t>(ms / 1000), static_cast<uint32_t>(ms % 1000) * 1'000'000U};
+}
+
+template <class Qos>
+void ApplyTopic(Qos& qos, const TopicSpec& spec, History kind, int depth) {
+  qos.history().kind =
+      kind == History::kKeepAll ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  qos.resource_limits().max_instances = spec.max_instances;
+  qos.resource_limits().max_samples_per_instance = depth;
+  qos.resource_limits().max_samples = spec.max_instances * depth;
+  qos.resource_limits().allocated_samples = depth;
+  qos.reliability().kind = spec.reliability == Reliability::kReliable
+                               ? dds::RELIABLE_RELIABILITY_QOS
+                               : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = MillisecondsDuration(spec.max_blocking_time.count());
+  qos.durability().kind = spec.durability == Durability::kTransientLocal
+                              ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                              : dds::VOLATILE_DURABILITY_QOS;
+  // Unbounded sequences: fastddsgen sizes them for 100 elements, so payloads must grow (DDS.md §2).
+  qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.data_sharing().off();  // no /dev/shm files (see the header)
 }
 
 // SPDP multicast address and port of a domain (RTPS: 239.255.0.1, 7400 + 250 * domain).
@@ -107,6 +128,20 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
       builtin.initialPeersList.push_back(SpdpMulticastLocator(config.domain));
     }
   }
+  return qos;
+}
+
+dds::DataWriterQos MakeDataWriterQos(const TopicSpec& spec, const TransportConfig& config) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  ApplyTopic(qos, spec, spec.writer_history, spec.writer_depth);
+  qos.reliable_writer_qos().times.heartbeatPeriod = MillisecondsDuration(config.heartbeat_ms);
+  qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  return qos;
+}
+
+dds::DataReaderQos MakeDataReaderQos(const TopicSpec& spec) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  ApplyTopic(qos, spec, spec.reader_history, spec.reader_depth);
   return qos;
 }
 

@@ -1,9 +1,13 @@
-// The Fast DDS participant QoS for a TransportConfig: the transport tuning DDS.md §2 found
-// necessary and the discovery mode (unicast peers, multicast, or a discovery-server client). Kept
-// apart from the backend so that tests can check it without creating a participant.
+// The Fast DDS QoS of the transport: the participant QoS for a TransportConfig (the transport
+// tuning DDS.md §2 found necessary and the discovery mode: unicast peers, multicast, or a
+// discovery-server client) and the DataWriter/DataReader QoS of a topic (topics.h). Kept apart from
+// the backend so that tests can check them without creating entities (deploy/profiles/fastdds.xml
+// mirrors them).
 #pragma once
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "idl/transport/transport.h"
 
@@ -19,5 +23,12 @@ inline constexpr uint32_t kMaxMessageSize = 65500;
 // interface). Only UDPv4 is used: no shared memory, so kill -9 leaves no /dev/shm segments behind
 // and Fast DDS never picks SHM between containers that do not share /dev/shm (DDS.md §6.6-7).
 eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config);
+
+// A writer / reader of `spec`: history, resource limits (`depth` samples per instance for up to
+// max_instances keys), reliability, durability, payloads that may grow, no data sharing; writers
+// also the config's heartbeat period and synchronous publication.
+eprosima::fastdds::dds::DataWriterQos MakeDataWriterQos(const TopicSpec& spec,
+                                                        const TransportConfig& config);
+eprosima::fastdds::dds::DataReaderQos MakeDataReaderQos(const TopicSpec& spec);
 
 }  // namespace flam::transport::fastdds

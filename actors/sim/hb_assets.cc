@@ -302,7 +302,9 @@ LoadedModel LoadHumanoidBenchEnv(const fs::path& assets_dir, std::string_view ro
   std::deque<std::pair<fs::path, std::string>> queue = {{main_path, main_path.filename().string()}};
   by_name.emplace(main_path.filename().string(), main_path);
   while (!queue.empty()) {
-    const auto [path, file_name] = queue.front();
+    // Named copies, not a structured binding: the lambda below captures them.
+    const fs::path path = queue.front().first;
+    const std::string file_name = queue.front().second;
     queue.pop_front();
     XmlFile file{path, file_name, ParseXml(path)};
     ForEachElement(file.doc->RootElement(), [&](XMLElement* e) {

@@ -140,22 +140,24 @@ Primitive FitRound(const std::vector<Eigen::Vector3d>& v, const Eigen::Matrix3d&
   // a = min_i t_i + sqrt(R^2 - r_i^2), b = max_i t_i - sqrt(R^2 - r_i^2). A larger R can shorten
   // the segment enough to lower the volume, so scan R.
   for (int k = 0; k <= 200; ++k) {
-    const double R = r0 * (1 + k * 0.01);
+    const double radius = r0 * (1 + k * 0.01);
     double a = INFINITY, b = -INFINITY;
     for (size_t i = 0; i < v.size(); ++i) {
-      const double s = std::sqrt(std::max(0.0, R * R - r[i] * r[i]));
+      const double s = std::sqrt(std::max(0.0, radius * radius - r[i] * r[i]));
       a = std::min(a, t[i] + s);
       b = std::max(b, t[i] - s);
     }
-    if (a > b) {  // a sphere of radius R around the mid point covers it; shrink the segment to it
+    if (a >
+        b) {  // a sphere of radius radius around the mid point covers it; shrink the segment to it
       const double mid = (a + b) / 2;
       a = b = mid;
     }
     const double half = (b - a) / 2;
-    const double volume = kPi * R * R * 2 * half + 4.0 / 3.0 * kPi * R * R * R;
+    const double volume =
+        kPi * radius * radius * 2 * half + 4.0 / 3.0 * kPi * radius * radius * radius;
     if (volume < best_volume) {
       best_volume = volume;
-      best.size = {R, half, 0};
+      best.size = {radius, half, 0};
       best.pos = frame * Eigen::Vector3d(centre.x(), centre.y(), (a + b) / 2);
     }
   }
@@ -411,12 +413,15 @@ std::string RefitModel(const std::string& model_text,
       rest = a.suffix().str();
     }
     if (rest.find_first_not_of(" \t") != std::string::npos) {
-      throw std::runtime_error(where + "cannot read the fit marker at '" + rest + "'");
+      throw std::runtime_error(
+          std::string(where).append("cannot read the fit marker at '").append(rest).append("'"));
     }
     for (const auto& [key, value] : attrs) {
       if (key != "mesh" && key != "type" && key != "split" && key != "scale" && key != "class") {
-        throw std::runtime_error(where + "unknown fit marker attribute '" + key +
-                                 "' (allowed: mesh, type, split, scale, class)");
+        throw std::runtime_error(std::string(where)
+                                     .append("unknown fit marker attribute '")
+                                     .append(key)
+                                     .append("' (allowed: mesh, type, split, scale, class)"));
       }
     }
     if (!attrs.count("mesh") || !attrs.count("type")) {

@@ -77,6 +77,7 @@ pid_t Start(const Run& run, const fs::path& exe, const std::string& config,
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   if (fs::exists(run.dir / "checkpoint.pt")) args.emplace_back("--resume");
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
@@ -258,7 +259,6 @@ int main(int argc, char** argv) {
       top.title = task;
       top.x_label = "env steps";
       top.y_label = "episode return";
-      top.ref_lines.push_back({.label = "success", .y = success_bar[task]});
       common::Panel& bottom = fig.panel(1, static_cast<int>(ti));
       bottom.x_label = "env steps";
       bottom.y_label = "R_S per step (training episodes)";
@@ -340,6 +340,17 @@ int main(int argc, char** argv) {
             {"area_under_curve",
              NumberOrNull(f["area_under_curve_mean_return"]["mean"].get<double>() -
                           p["area_under_curve_mean_return"]["mean"].get<double>())}};
+      }
+      // The success bar dashed, as in the paper's figures, unless it is so far above the curves
+      // that drawing it would flatten them; then the title names it.
+      double data_max = 0;
+      for (const auto& b : top.bands) {
+        for (double y : b.hi) data_max = std::max(data_max, y);
+      }
+      if (success_bar[task] <= 3 * data_max) {
+        top.ref_lines.push_back({.label = "success", .y = success_bar[task]});
+      } else {
+        top.title = fmt::format("{} (success bar {:g}, off the scale)", task, success_bar[task]);
       }
       summary["tasks"][task] = tj;
     }

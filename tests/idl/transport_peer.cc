@@ -114,6 +114,7 @@ void Segments(const std::shared_ptr<Participant>& p, int count, int actors) {
   Writer<msg::TrajectorySegment> segments(p);
   if (!segments.WaitForReaders(1, kMatchTimeout)) throw Failure("segments: no reader matched");
   std::vector<msg::TrajectorySegment> prepared;
+  prepared.reserve(static_cast<size_t>(actors));
   for (int a = 0; a < actors; ++a) prepared.push_back(MakeSegment(static_cast<uint32_t>(a), 0));
   int back_pressure = 0;
   const auto start = std::chrono::steady_clock::now();

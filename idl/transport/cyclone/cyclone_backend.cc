@@ -277,6 +277,8 @@ class CycloneParticipant final : public ParticipantImpl {
 
   Vendor vendor() const override { return Vendor::kCyclone; }
 
+  // A type name cannot be parenthesised as a template argument.
+  // NOLINTBEGIN(bugprone-macro-parentheses)
 #define FLAM_CYCLONE_ENDPOINTS(Type)                                                          \
   std::unique_ptr<WriterImpl<Type>> CreateWriter(const TopicSpec& spec, Tag<Type>) override { \
     return std::make_unique<CycloneWriter<Type>>(*this, spec);                                \
@@ -289,6 +291,7 @@ class CycloneParticipant final : public ParticipantImpl {
   FLAM_CYCLONE_ENDPOINTS(msg::PolicyWeights)
   FLAM_CYCLONE_ENDPOINTS(msg::ProcessStatus)
 #undef FLAM_CYCLONE_ENDPOINTS
+  // NOLINTEND(bugprone-macro-parentheses)
 
   dds_entity_t participant() const { return participant_; }
   dds_entity_t publisher() const { return publisher_; }

@@ -55,6 +55,21 @@ transport::RejectReason AppendRejectReason(AppendStatus s) {
   }
 }
 
+// Training episodes and their summed task return (R_T), for the run's closing summary.
+struct ReturnTally {
+  int64_t episodes = 0;
+  double task_return = 0;
+  void Add(double r) {
+    ++episodes;
+    task_return += r;
+  }
+  std::string Describe() const {
+    return episodes == 0 ? "0"
+                         : fmt::format("{} (mean task return {:.2f})", episodes,
+                                       task_return / static_cast<double>(episodes));
+  }
+};
+
 // The newest export waiting for the weights thread.
 struct PendingWeights {
   ExportedPolicy policy;
@@ -121,6 +136,9 @@ struct LearnerService::Impl {
   IngestTracker tracker;
   std::map<std::pair<uint32_t, uint64_t>, EpisodeTotals> totals;
   std::vector<float> rewards;
+  // Episodes whose last segment was acted by learned weights (policy_version > 0) or with random
+  // actions (0: seed phase, act_randomly), since this process started.
+  ReturnTally policy_acted, random_acted;
 
   // Shared between the ingest and update threads.
   mutable std::mutex mu;  // guards the members down to `stop_ingest`
@@ -405,6 +423,7 @@ void LearnerService::Impl::Ingest(msg::LabelledSegment& seg, double now_s) {
   } else {
     episodes.Add();
     status->AddReturn(static_cast<float>(record.totals.task_reward));
+    (record.totals.policy_version > 0 ? policy_acted : random_acted).Add(record.totals.task_reward);
   }
 }
 
@@ -624,6 +643,8 @@ LearnerStats LearnerService::Run() {
       "episodes",
       s.id, interrupted ? "stopped" : "budget spent", stats.updates, stats.env_steps_ingested,
       stats.weights_version, stats.episodes);
+  spdlog::info("training episodes acted with learned weights: {}; with random actions: {}",
+               m.policy_acted.Describe(), m.random_acted.Describe());
   m.status->Stop();
   return stats;
 }

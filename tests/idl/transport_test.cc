@@ -71,7 +71,7 @@ class TransportTest : public ::testing::TestWithParam<VendorPair> {
     return std::make_unique<ChildProcess>(argv);
   }
 
-  std::shared_ptr<Participant> ReaderParticipant(std::string run = "") {
+  std::shared_ptr<Participant> ReaderParticipant(const std::string& run = "") {
     return Participant::Create(testing::TestConfig(GetParam().reader, run.empty() ? run_ : run));
   }
 

@@ -11,7 +11,7 @@ namespace {
 using ::testing::HasSubstr;
 
 msg::ProcessStatus Status(const std::string& role, uint32_t id, uint32_t weights,
-                          std::vector<std::pair<std::string, double>> metrics = {}) {
+                          const std::vector<std::pair<std::string, double>>& metrics = {}) {
   msg::ProcessStatus s;
   s.role(role);
   s.process_id(id);

@@ -101,7 +101,7 @@ int RawWorker(uint32_t actor_id, double seconds) {
   auto env = sim::MakeEnv(kTask, {});
   const sim::EnvSpec& spec = env->spec();
   learner::TdMpc2Config cfg;
-  for (const auto& [k, v] : TinyModel()) common::ApplyOverride(cfg, k + "=" + v);
+  for (const auto& [k, v] : TinyModel()) common::ApplyOverride(cfg, fmt::format("{}={}", k, v));
   learner::Agent agent(cfg, {spec.obs_dim, spec.action_dim, spec.max_episode_steps}, kRunSeed);
   learner::ActingPolicy policy(agent.ExportPolicy(), common::DeriveSeed(kRunSeed, {actor_id}));
   std::vector<float> obs(spec.obs_dim), action(spec.action_dim);
@@ -147,6 +147,7 @@ class Child {
  public:
   Child(const std::vector<std::string>& argv, const fs::path& log) {
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     posix_spawn_file_actions_t actions;
@@ -208,6 +209,7 @@ fs::path BinDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 Json MeasureRaw(int n, const Settings& s) {
   std::vector<std::unique_ptr<Child>> workers;
+  workers.reserve(static_cast<size_t>(n));
   const fs::path dir = s.work_dir / fmt::format("raw-{}", n);
   fs::create_directories(dir);
   for (int i = 0; i < n; ++i) {
@@ -316,6 +318,7 @@ Json MeasureSystem(int n, const Settings& s) {
                 dir / "learner.log");
   Child reward(with("flam-reward", {}), dir / "reward.log");
   std::vector<std::unique_ptr<Child>> actors;
+  actors.reserve(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     actors.push_back(std::make_unique<Child>(with("flam-actor", {"--actor-id", std::to_string(i)}),
                                              dir / fmt::format("actor-{}.log", i)));
@@ -349,6 +352,7 @@ Json MeasureSystem(int n, const Settings& s) {
   std::vector<pid_t> pids = {learner.pid(), reward.pid()};
   for (const auto& a : actors) pids.push_back(a->pid());
   std::vector<double> cpu0;
+  cpu0.reserve(pids.size());
   for (pid_t p : pids) cpu0.push_back(CpuSecondsOf(p));
   const double steps0 = sum_actor_steps();
   const double ingested0 = st.Metric("learner", 0, "env_steps_ingested");

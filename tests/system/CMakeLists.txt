@@ -20,6 +20,7 @@ set(FLAM_SYSTEM_TEST_EXES flam-actor flam-learner flam-reward flam-top foreign_p
 
 flam_test(system_unit_tests
   SOURCES
+    launcher_test.cc
     profiles_test.cc
     systemd_units_test.cc
   DEPS flam_system_test_support fastrtps CycloneDDS::ddsc

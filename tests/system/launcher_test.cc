@@ -1,0 +1,141 @@
+// deploy/flam's bookkeeping with stand-in executables (shell scripts that record their arguments
+// and wait; no DDS): `scale` after `up --actor-id-base K` numbers actors from K, an empty --set
+// list passes no --set, and a stopped actor's id is reused by the next `scale`.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/learner/service/test_dir.h"
+#include "tests/system/system_run.h"
+
+namespace flam::system_test {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::Not;
+namespace fs = std::filesystem;
+
+class LauncherTest : public ::testing::Test {
+ protected:
+  LauncherTest() : tmp_("flam-launcher") {
+    fs::create_directories(tmp_.path() / "bin");
+    for (const std::string exe : {"flam-actor", "flam-learner", "flam-reward"}) {
+      const fs::path stub = tmp_.path() / "bin" / exe;
+      // Records its arguments (one per line; renamed into place when complete) and waits until
+      // SIGTERM ends the sleep.
+      std::ofstream(stub) << "#!/bin/sh\nfor a in \"$@\"; do echo \"$a\"; done > \"$0.$$.tmp\"\n"
+                             "mv \"$0.$$.tmp\" \"$0.$$.args\"\nexec sleep 600\n";
+      fs::permissions(stub, fs::perms::owner_all);
+    }
+  }
+  ~LauncherTest() override { Flam("down", {"--timeout", "10"}); }
+
+  CommandResult Flam(const std::string& command, const std::vector<std::string>& args = {}) {
+    std::vector<std::string> argv = {"/usr/bin/env",
+                                     "FLAM_BIN=" + (tmp_.path() / "bin").string(),
+                                     "FLAM_RUNS=" + (tmp_.path() / "runs").string(),
+                                     (SourceDir() / "deploy" / "flam").string(),
+                                     command,
+                                     "--run",
+                                     "launcher"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return RunCommand(argv, 60s);
+  }
+
+  // The processes with a pid file, sorted.
+  std::vector<std::string> PidFiles() const {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(tmp_.path() / "runs" / "launcher" / "pids", ec)) {
+      names.push_back(e.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  // The actors' argument files so far.
+  std::vector<fs::path> ArgFiles() const {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(tmp_.path() / "bin")) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with("flam-actor.") && name.ends_with(".args")) files.push_back(e.path());
+    }
+    return files;
+  }
+
+  // The arguments of the `n` flam-actors started so far, concatenated, once all of them recorded
+  // theirs (waits on inotify for the files, at most 30 s).
+  std::string ActorArgs(size_t n) const {
+    const int fd = inotify_init1(IN_CLOEXEC);
+    inotify_add_watch(fd, (tmp_.path() / "bin").c_str(), IN_MOVED_TO);
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    while (ArgFiles().size() < n && std::chrono::steady_clock::now() < deadline) {
+      pollfd p{fd, POLLIN, 0};
+      if (poll(&p, 1, 1000) > 0) {
+        char events[4096];
+        if (read(fd, events, sizeof events) < 0) break;
+      }
+    }
+    close(fd);
+    std::string all;
+    for (const fs::path& file : ArgFiles()) {
+      {
+        std::ifstream in(file);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        all += ss.str();
+      }
+    }
+    return all;
+  }
+
+  flam::testing::TestDir tmp_;
+};
+
+TEST_F(LauncherTest, ScaleNumbersActorsFromTheIdBaseUpWasGiven) {
+  const CommandResult up =
+      Flam("up", {"--roles", "actors", "--actors", "0", "--actor-id-base", "8"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  EXPECT_TRUE(PidFiles().empty());
+  const CommandResult two = Flam("scale", {"--actors", "2"});
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  EXPECT_THAT(PidFiles(), ElementsAre("actor-8", "actor-9"));
+  const CommandResult one = Flam("scale", {"--actors", "1"});
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_THAT(PidFiles(), ElementsAre("actor-8")) << "the highest id stops first";
+  const CommandResult again = Flam("scale", {"--actors", "2"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(PidFiles(), ElementsAre("actor-8", "actor-9"));
+  const std::string args = ActorArgs(3);
+  EXPECT_THAT(args, Not(HasSubstr("--set"))) << "no --set was given to up";
+  EXPECT_THAT(args, HasSubstr("--actor-id\n9\n"));
+}
+
+TEST_F(LauncherTest, EverySetOfUpReachesActorsStartedLaterByScale) {
+  const CommandResult up = Flam("up", {"--roles", "actors", "--actors", "1", "--set",
+                                       "actor.envs=2", "--set", "learner.steps=5"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  const CommandResult scale = Flam("scale", {"--actors", "2"});
+  ASSERT_EQ(scale.exit_code, 0) << scale.output;
+  EXPECT_THAT(PidFiles(), ElementsAre("actor-0", "actor-1"));
+  const std::string args = ActorArgs(2);
+  EXPECT_THAT(args, HasSubstr("--actor-id\n1\n"));
+  // Both actors got both overrides, in order.
+  size_t count = 0;
+  for (size_t at = args.find("--set\nactor.envs=2\n--set\nlearner.steps=5\n");
+       at != std::string::npos;
+       at = args.find("--set\nactor.envs=2\n--set\nlearner.steps=5\n", at + 1)) {
+    ++count;
+  }
+  EXPECT_EQ(count, 2u) << args;
+}
+
+}  // namespace
+}  // namespace flam::system_test

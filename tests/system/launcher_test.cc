@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
@@ -60,23 +61,23 @@ class LauncherTest : public ::testing::Test {
     return names;
   }
 
-  // The actors' argument files so far.
-  std::vector<fs::path> ArgFiles() const {
+  // The argument files of `exe` so far.
+  std::vector<fs::path> ArgFiles(const std::string& exe) const {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(tmp_.path() / "bin")) {
       const std::string name = e.path().filename().string();
-      if (name.starts_with("flam-actor.") && name.ends_with(".args")) files.push_back(e.path());
+      if (name.starts_with(exe + ".") && name.ends_with(".args")) files.push_back(e.path());
     }
     return files;
   }
 
-  // The arguments of the `n` flam-actors started so far, concatenated, once all of them recorded
-  // theirs (waits on inotify for the files, at most 30 s).
-  std::string ActorArgs(size_t n) const {
+  // The arguments of the `n` processes of `exe` started so far, concatenated, once all of them
+  // recorded theirs (waits on inotify for the files, at most 30 s).
+  std::string Args(const std::string& exe, size_t n) const {
     const int fd = inotify_init1(IN_CLOEXEC);
     inotify_add_watch(fd, (tmp_.path() / "bin").c_str(), IN_MOVED_TO);
     const auto deadline = std::chrono::steady_clock::now() + 30s;
-    while (ArgFiles().size() < n && std::chrono::steady_clock::now() < deadline) {
+    while (ArgFiles(exe).size() < n && std::chrono::steady_clock::now() < deadline) {
       pollfd p{fd, POLLIN, 0};
       if (poll(&p, 1, 1000) > 0) {
         char events[4096];
@@ -85,7 +86,7 @@ class LauncherTest : public ::testing::Test {
     }
     close(fd);
     std::string all;
-    for (const fs::path& file : ArgFiles()) {
+    for (const fs::path& file : ArgFiles(exe)) {
       {
         std::ifstream in(file);
         std::stringstream ss;
@@ -113,7 +114,7 @@ TEST_F(LauncherTest, ScaleNumbersActorsFromTheIdBaseUpWasGiven) {
   const CommandResult again = Flam("scale", {"--actors", "2"});
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(PidFiles(), ElementsAre("actor-8", "actor-9"));
-  const std::string args = ActorArgs(3);
+  const std::string args = Args("flam-actor", 3);
   EXPECT_THAT(args, Not(HasSubstr("--set"))) << "no --set was given to up";
   EXPECT_THAT(args, HasSubstr("--actor-id\n9\n"));
 }
@@ -125,7 +126,7 @@ TEST_F(LauncherTest, EverySetOfUpReachesActorsStartedLaterByScale) {
   const CommandResult scale = Flam("scale", {"--actors", "2"});
   ASSERT_EQ(scale.exit_code, 0) << scale.output;
   EXPECT_THAT(PidFiles(), ElementsAre("actor-0", "actor-1"));
-  const std::string args = ActorArgs(2);
+  const std::string args = Args("flam-actor", 2);
   EXPECT_THAT(args, HasSubstr("--actor-id\n1\n"));
   // Both actors got both overrides, in order.
   size_t count = 0;
@@ -135,6 +136,35 @@ TEST_F(LauncherTest, EverySetOfUpReachesActorsStartedLaterByScale) {
     ++count;
   }
   EXPECT_EQ(count, 2u) << args;
+}
+
+TEST_F(LauncherTest, UpAgainRestartsARoleWithTheRunsSettings) {
+  const auto config = tmp_.path() / "run.yaml";
+  std::ofstream(config) << "run: {task: h1-walk-v0}\n";
+  const CommandResult up =
+      Flam("up", {"--roles", "reward", "--rewards", "2", "--config", config.string(), "--dds",
+                  "cyclone", "--domain", "7", "--set", "reward.workers=2"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  EXPECT_THAT(PidFiles(), ElementsAre("reward-0", "reward-1"));
+  ASSERT_THAT(Args("flam-reward", 2), HasSubstr("--shard\n1/2\n"));
+  // reward-1 dies; `up --roles reward` alone brings it back as shard 1 of 2 of the same run.
+  std::ifstream pid_file(tmp_.path() / "runs" / "launcher" / "pids" / "reward-1.pid");
+  int pid = -1;
+  ASSERT_TRUE(pid_file >> pid);
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  const CommandResult again = Flam("up", {"--roles", "reward"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("reward-0 already running"));
+  EXPECT_THAT(again.output, HasSubstr("started reward-1"));
+  const std::string args = Args("flam-reward", 3);
+  const std::string expected = "--run\nlauncher\n--config\n" + config.string() +
+                               "\n--dds\ncyclone\n--domain\n7\n--set\nreward.workers=2\n"
+                               "--shard\n1/2\n";
+  size_t count = 0;
+  for (size_t at = args.find(expected); at != std::string::npos; at = args.find(expected, at + 1)) {
+    ++count;
+  }
+  EXPECT_EQ(count, 2u) << "the first and the restarted reward-1:\n" << args;
 }
 
 }  // namespace

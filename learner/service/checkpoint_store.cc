@@ -51,7 +51,7 @@ std::filesystem::path CheckpointStore::Write(
   const int64_t next = all.empty() ? 1 : all.back().first + 1;
   char name[32];
   std::snprintf(name, sizeof name, "%s%06lld", kPrefix.data(), static_cast<long long>(next));
-  const std::filesystem::path final_dir = dir_ / name;
+  std::filesystem::path final_dir = dir_ / name;  // not const: returned by move
   const std::filesystem::path tmp = dir_ / (std::string(name) + ".tmp");
   std::filesystem::remove_all(tmp);
   std::filesystem::create_directories(tmp);

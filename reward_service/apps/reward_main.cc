@@ -41,8 +41,9 @@ int main(int argc, char** argv) {
   int workers = 0;
   app.add_option("--score", score, "score this .bvh/.amc clip or .csv segment file and exit");
   app.add_option("--out", out, "output prefix for --score (default: the input without extension)");
-  app.add_option("--prior", prior_file,
-                 "motion prior model file (default: the project's; = --set reward.prior.model_file)");
+  app.add_option(
+      "--prior", prior_file,
+      "motion prior model file (default: the project's; = --set reward.prior.model_file)");
   app.add_option("--torchscript", torchscript,
                  "external TorchScript denoiser (= --set reward.prior.torchscript)");
   app.add_option("--shard", shard,

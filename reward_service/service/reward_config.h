@@ -17,8 +17,8 @@ namespace flam::reward {
 // the measurements are in the README).
 inline constexpr int kServiceSampleSteps = 4;
 
-// The `reward` section of the run file: the prior, the Eq. 3-7 constants (flat: reward.lambda_default,
-// reward.joint_threshold, ...) and the service's own settings.
+// The `reward` section of the run file: the prior, the Eq. 3-7 constants (flat:
+// reward.lambda_default, reward.joint_threshold, ...) and the service's own settings.
 struct RewardSection {
   PriorOptions prior = [] {
     PriorOptions p;

@@ -182,8 +182,8 @@ Service::Service(const RewardProcessConfig& config, std::shared_ptr<transport::P
       participant(std::move(p)),
       registry(r),
       segments_in(status::StatusCounter(r, names::kSegmentsIn, "segments of this shard received")),
-      segments_labelled(status::StatusCounter(r, names::kSegmentsLabelled,
-                                              "labelled segments published")),
+      segments_labelled(
+          status::StatusCounter(r, names::kSegmentsLabelled, "labelled segments published")),
       other_shard(status::StatusCounter(r, "segments_other_shard",
                                         "segments of actors another shard labels")),
       labelled_blocked(status::StatusCounter(
@@ -249,9 +249,8 @@ void Service::WorkerLoop(int w) {
     for (size_t i = 0; i < batch.size(); ++i) {
       const auto& s = batch[i];
       LookupTask(c.equations, s.header().task_id().to_string(), params[i]);
-      requests.push_back({std::span<const float>(s.pose()),
-                          std::span<const float>(s.task_reward()), static_cast<int>(s.n_steps()),
-                          params[i],
+      requests.push_back({std::span<const float>(s.pose()), std::span<const float>(s.task_reward()),
+                          static_cast<int>(s.n_steps()), params[i],
                           SegmentSeed(cfg.run.seed, s.actor_id(), s.header().episode_id(),
                                       s.header().segment_index())});
     }
@@ -365,7 +364,8 @@ int RunRewardService(const RewardProcessConfig& config, int metrics_port,
   }
   for (auto& q : svc.queues) q->Close();
   for (auto& t : workers) t.join();
-  const int64_t left_ms = std::max<int64_t>(0, (svc.flush_deadline_ns.load() - SteadyNs()) / 1'000'000);
+  const int64_t left_ms =
+      std::max<int64_t>(0, (svc.flush_deadline_ns.load() - SteadyNs()) / 1'000'000);
   if (!svc.writer.WaitForAcknowledgments(std::chrono::milliseconds(left_ms))) {
     spdlog::warn("not every labelled segment was acknowledged within flush_timeout_s");
   }

@@ -20,11 +20,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<Eigen::Vector3d> BoxCorners(const Eigen::Vector3d& c, const Eigen::Vector3d& h,
-                                        const Eigen::Matrix3d& R) {
+                                        const Eigen::Matrix3d& rot) {
   std::vector<Eigen::Vector3d> v;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d s((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1);
-    v.push_back(c + R * s.cwiseProduct(h));
+    v.push_back(c + rot * s.cwiseProduct(h));
   }
   return v;
 }
@@ -38,8 +38,9 @@ TEST(CollisionFitTest, RecoversAnAxisAlignedBoxExactly) {
 }
 
 TEST(CollisionFitTest, FindsTheOrientationOfARotatedBox) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
-  const auto v = BoxCorners({0, 0, 0}, {0.3, 0.1, 0.02}, R);
+  const Eigen::Matrix3d rot =
+      Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  const auto v = BoxCorners({0, 0, 0}, {0.3, 0.1, 0.02}, rot);
   const Primitive p = FitPrimitive(v, PrimitiveType::kBox);
   EXPECT_EQ(p.orientation, "principal");
   EXPECT_NEAR(p.Volume(), 8 * 0.3 * 0.1 * 0.02, 1e-9);

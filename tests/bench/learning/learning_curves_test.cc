@@ -12,7 +12,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempFile(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / (std::to_string(getpid()) + "_" + name);
+  fs::path p = fs::temp_directory_path() / (std::to_string(getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p;
 }

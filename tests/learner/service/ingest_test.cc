@@ -112,7 +112,7 @@ TEST(IngestTrackerTest, IdlePiecesExpireAndTheirEpisodesContinueInAFreshPiece) {
   IngestTracker t;
   Offer(t, Seg(5, 0), /*now=*/10);
   Offer(t, Seg(6, 0), /*now=*/100);
-  EXPECT_THAT(t.ExpireIdle(/*now=*/105, /*max_idle_s=*/60), ElementsAre(EpisodeKey{1, 0, 5}));
+  EXPECT_THAT(t.ExpireIdle(/*now_s=*/105, /*max_idle_s=*/60), ElementsAre(EpisodeKey{1, 0, 5}));
   EXPECT_EQ(t.open_pieces(), 1u);
   EXPECT_EQ(t.Plan(Seg(5, 1)).decision, IngestDecision::kStartPiece);
 }

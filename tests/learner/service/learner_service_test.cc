@@ -101,7 +101,7 @@ class LearnerServiceTest : public ::testing::Test {
     common::ResetShutdownForTesting();
   }
 
-  void Send(std::vector<msg::LabelledSegment> segments) {
+  void Send(const std::vector<msg::LabelledSegment>& segments) {
     for (auto& s : segments) ASSERT_TRUE(writer_->WriteAsIs(s));
   }
   // Waits until the learner's status has metric `name` == value.

@@ -103,7 +103,7 @@ msg::LabelledSegment LabelAsTaskReward(const msg::TrajectorySegment& s) {
   return o;
 }
 
-FakeLabeller::FakeLabeller(std::shared_ptr<transport::Participant> participant)
+FakeLabeller::FakeLabeller(const std::shared_ptr<transport::Participant>& participant)
     : reader_(participant), writer_(participant) {
   thread_ = std::thread([this] {
     std::vector<msg::TrajectorySegment> batch;

@@ -67,7 +67,7 @@ class StatusWatcher {
 // flam/segments -> flam/labelled with R = R_T, R_S = 0, lambda 0, q 750, l_e 1000.
 class FakeLabeller {
  public:
-  explicit FakeLabeller(std::shared_ptr<transport::Participant> participant);
+  explicit FakeLabeller(const std::shared_ptr<transport::Participant>& participant);
   ~FakeLabeller();
   FakeLabeller(const FakeLabeller&) = delete;
   FakeLabeller& operator=(const FakeLabeller&) = delete;

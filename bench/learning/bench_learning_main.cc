@@ -29,6 +29,7 @@
 #include "bench/learning/learning_curves.h"
 #include "common/cli.h"
 #include "common/config.h"
+#include "common/csv.h"
 #include "common/log.h"
 #include "common/plot.h"
 #include "common/shutdown.h"
@@ -127,15 +128,13 @@ bool RunAll(const std::vector<Run>& runs, int jobs, const fs::path& exe, const s
     const double wall = std::chrono::duration<double>(Clock::now() - it->second.start).count();
     active.erase(it);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    double before = 0;  // wall time of earlier, interrupted attempts
+    if (fs::exists(r.dir / "partial_wall_s")) std::ifstream(r.dir / "partial_wall_s") >> before;
     if (ok && !flam::common::ShutdownRequested()) {
-      double before = 0;  // wall time of earlier, interrupted attempts
-      if (fs::exists(r.dir / "partial_wall_s")) std::ifstream(r.dir / "partial_wall_s") >> before;
       std::ofstream(r.done()) << json{{"wall_s", before + wall}}.dump() << "\n";
       spdlog::info("finished {} {} seed {} in {:.0f} s", r.task, r.method.name, r.seed,
                    before + wall);
     } else if (ok) {
-      double before = 0;
-      if (fs::exists(r.dir / "partial_wall_s")) std::ifstream(r.dir / "partial_wall_s") >> before;
       std::ofstream(r.dir / "partial_wall_s") << before + wall << "\n";
     } else {
       failed = true;
@@ -266,7 +265,7 @@ int main(int argc, char** argv) {
       for (const auto& m : methods) {
         std::vector<Curve> curves;
         std::vector<double> walls, finals, areas;
-        std::vector<fs::path> train_csvs;
+        std::vector<common::CsvTable> trains;  // each run's train.csv, read once
         for (const uint64_t s : seeds) {
           const Run r{task, m, s, fs::path(out) / task / m.name / ("seed" + std::to_string(s))};
           if (!fs::exists(r.done())) continue;
@@ -276,7 +275,7 @@ int main(int argc, char** argv) {
             curves.pop_back();
             continue;
           }
-          train_csvs.push_back(r.dir / "train.csv");
+          trains.push_back(common::ReadCsv(r.dir / "train.csv"));
           walls.push_back(json::parse(std::ifstream(r.done())).at("wall_s").get<double>());
           finals.push_back(curves.back().value.back());
           areas.push_back(bench::NormalisedArea(curves.back()));
@@ -308,8 +307,9 @@ int main(int argc, char** argv) {
         for (size_t i = 0; i + 1 < band.step.size(); ++i) {
           double sum = 0;
           int n = 0;
-          for (const auto& csv : train_csvs) {
-            const double v = bench::PerStepMean(csv, "stab_return", band.step[i], band.step[i + 1]);
+          for (const auto& train : trains) {
+            const double v =
+                bench::PerStepMean(train, "stab_return", band.step[i], band.step[i + 1]);
             if (std::isfinite(v)) sum += v, ++n;
           }
           rs_x.push_back(band.step[i + 1]);
@@ -317,9 +317,9 @@ int main(int argc, char** argv) {
           last_from = band.step[i], last_to = band.step[i + 1];
         }
         std::vector<double> rs_last, rt_last;
-        for (const auto& csv : train_csvs) {
-          rs_last.push_back(bench::PerStepMean(csv, "stab_return", last_from, last_to));
-          rt_last.push_back(bench::PerStepMean(csv, "return", last_from, last_to));
+        for (const auto& train : trains) {
+          rs_last.push_back(bench::PerStepMean(train, "stab_return", last_from, last_to));
+          rt_last.push_back(bench::PerStepMean(train, "return", last_from, last_to));
         }
         mj["last_interval"] = {{"from_step", last_from},
                                {"to_step", last_to},

@@ -60,10 +60,14 @@ Curve SnapToGrid(const Curve& c, double grid) {
 
 double PerStepMean(const std::filesystem::path& train_csv, const std::string& column,
                    double from_step, double to_step) {
-  const common::CsvTable t = common::ReadCsv(train_csv);
-  const int s = RequireColumn(t, "step", train_csv);
-  const int len = RequireColumn(t, "length", train_csv);
-  const int v = RequireColumn(t, column, train_csv);
+  return PerStepMean(common::ReadCsv(train_csv), column, from_step, to_step, train_csv);
+}
+
+double PerStepMean(const common::CsvTable& t, const std::string& column, double from_step,
+                   double to_step, const std::filesystem::path& source) {
+  const int s = RequireColumn(t, "step", source);
+  const int len = RequireColumn(t, "length", source);
+  const int v = RequireColumn(t, column, source);
   double sum = 0, steps = 0;
   for (const auto& row : t.rows) {
     if (row[s] <= from_step || row[s] > to_step || !std::isfinite(row[v])) continue;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/csv.h"
+
 namespace flam::bench {
 
 // One run's curve: (env step, mean evaluation return) in step order.
@@ -31,6 +33,9 @@ Curve SnapToGrid(const Curve& curve, double grid);
 // NaN when no such episode has a value.
 double PerStepMean(const std::filesystem::path& train_csv, const std::string& column,
                    double from_step, double to_step);
+// The same over a train.csv already read (`source` names it in errors).
+double PerStepMean(const common::CsvTable& train, const std::string& column, double from_step,
+                   double to_step, const std::filesystem::path& source = "train.csv");
 
 // Seeds of one method on one task, on the steps every seed was evaluated at.
 struct SeedBand {

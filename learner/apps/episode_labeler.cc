@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "common/seed.h"
 #include "idl/robot_pose.h"
 
 namespace flam::learner {
@@ -43,8 +42,7 @@ double FlamEpisodeLabeler::Label(uint64_t episode, std::span<const float> poses,
     r.task_reward = task_reward.subspan(static_cast<size_t>(start), static_cast<size_t>(n));
     r.n_steps = n;
     r.params = params_;
-    // The reward service's per-segment seed (reward::SegmentSeed) for actor 0.
-    r.seed = common::DeriveSeed(run_seed_, {0, episode, static_cast<uint64_t>(k)});
+    r.seed = reward::SegmentSeed(run_seed_, /*actor_id=*/0, episode, static_cast<uint32_t>(k));
   }
   std::vector<reward::SegmentLabels> labels;
   labeler_->Label(requests, labels);

@@ -98,6 +98,13 @@ void Trainer::set_labeler(EpisodeLabeler* labeler) {
   labeler_ = labeler;
 }
 
+void Trainer::AppendPose() {
+  if (!labeler_) return;
+  const size_t rows = ep_pose_.size();
+  ep_pose_.resize(rows + static_cast<size_t>(env_.pose_dim()));
+  env_.WritePose(std::span<float>(ep_pose_).subspan(rows));
+}
+
 Trainer::Trainer(const TrainLocalConfig& cfg, Env& env)
     : cfg_(cfg), env_(env), action_rng_(common::DeriveSeed(cfg.seed, {kStreamActions})) {
   work_dir_ = cfg.work_dir.empty()
@@ -295,10 +302,8 @@ TrainResult Trainer::Run() {
           common::DeriveSeed(cfg_.seed, {kStreamTrainEpisode, static_cast<uint64_t>(episode_)}),
           obs);
       ep_obs_.assign(obs.begin(), obs.end());
-      if (labeler_) {
-        ep_pose_.resize(static_cast<size_t>(env_.pose_dim()));
-        env_.WritePose(ep_pose_);
-      }
+      ep_pose_.clear();
+      AppendPose();
       ep_action_.clear();
       ep_reward_.clear();
       t = 0;
@@ -318,11 +323,7 @@ TrainResult Trainer::Run() {
     ep_obs_.insert(ep_obs_.end(), obs.begin(), obs.end());
     ep_action_.insert(ep_action_.end(), action.begin(), action.end());
     ep_reward_.push_back(static_cast<float>(r.reward));
-    if (labeler_) {
-      const size_t rows = ep_pose_.size();
-      ep_pose_.resize(rows + static_cast<size_t>(env_.pose_dim()));
-      env_.WritePose(std::span<float>(ep_pose_).subspan(rows));
-    }
+    AppendPose();
     ep_return_ += r.reward;
     terminated_ = r.terminated;
     done = r.terminated || r.truncated || t >= t_max;

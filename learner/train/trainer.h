@@ -113,6 +113,8 @@ class Trainer {
   // End of an episode, at the start of the next loop iteration: evaluation when due, the finished
   // episode into the buffer and the CSV, a checkpoint when due.
   void EpisodeBoundary();
+  // With a labeller: appends the env's current pose to ep_pose_.
+  void AppendPose();
   EvalRecord Evaluate();
   void Checkpoint();
   void LogProgress(bool force);

@@ -6,6 +6,11 @@
 
 namespace flam::reward {
 
+uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
+                     uint32_t segment_index) {
+  return common::DeriveSeed(run_seed, {actor_id, episode_id, segment_index});
+}
+
 namespace {
 std::vector<BodyState> MapRows(const RobotToHuman& mapping, std::span<const float> rows) {
   const size_t n = rows.size() / msg::kRobotPoseDim;

@@ -20,6 +20,11 @@
 
 namespace flam::reward {
 
+// Seed of a segment's prior noise, from the run seed and the segment's identity only (the reward
+// service and flam-train-local label alike with it).
+uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
+                     uint32_t segment_index);
+
 struct SegmentRequest {
   std::span<const float> pose;         // (n_steps + 1) x msg::kRobotPoseDim
   std::span<const float> task_reward;  // n_steps

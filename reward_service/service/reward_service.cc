@@ -10,7 +10,6 @@
 
 #include "common/log.h"
 #include "common/metrics.h"
-#include "common/seed.h"
 #include "common/shutdown.h"
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
@@ -38,11 +37,6 @@ Shard ParseShard(const std::string& text) {
     throw common::ConfigError("config key 'reward.shard': value '" + text + "' needs 0 <= i < M");
   }
   return s;
-}
-
-uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
-                     uint32_t segment_index) {
-  return common::DeriveSeed(run_seed, {actor_id, episode_id, segment_index});
 }
 
 namespace {

@@ -54,10 +54,6 @@ struct Shard {
 // Parses "i/M" (0 <= i < M); throws common::ConfigError naming the value otherwise.
 Shard ParseShard(const std::string& text);
 
-// Seed of a segment's prior noise, from the run seed and the segment's identity only.
-uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
-                     uint32_t segment_index);
-
 // Runs until shutdown (or max_segments); returns the process exit code. metrics_port < 0: no
 // Prometheus endpoint.
 int RunRewardService(const RewardProcessConfig& config, int metrics_port = -1,

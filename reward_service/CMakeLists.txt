@@ -10,11 +10,13 @@ flam_library(flam_reward
     motion/clip.cc
     motion/representation.cc
     motion/retarget.cc
+    mapping/human_to_robot.cc
     mapping/robot_to_human.cc
     prior/corruption.cc
     prior/dataset.cc
     prior/diffusion.cc
     prior/model_file.cc
+    prior/stable_windows.cc
     prior/motion_prior.cc
     prior/network.cc
     prior/trainer.cc

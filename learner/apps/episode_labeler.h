@@ -1,9 +1,9 @@
 // FLAM's training reward in flam-train-local (no DDS): each finished episode is cut into segments
 // of segment_steps steps as an actor would publish them (never spanning episodes), every segment is
 // labelled by the stabilizing-reward library exactly as the reward service labels it (same prior,
-// Eqs. 3-5 and 7, the same per-segment noise seed for actor 0), and the learner's reward is
-// R_T + lambda * q / l_e * R_S. lambda 0 is plain TD-MPC2 (nothing is labelled unless stab_metrics
-// asks for R_S to be logged).
+// Eqs. 3-5 and 7 with l_e = 1000 for every task, the same per-segment noise seed for actor 0;
+// reward::LabelEpisode), and the learner's reward is R_T + lambda * q / l_e * R_S. lambda 0 is
+// plain TD-MPC2 (nothing is labelled unless stab_metrics asks for R_S to be logged).
 #pragma once
 
 #include <cstdint>
@@ -62,7 +62,7 @@ class FlamEpisodeLabeler final : public EpisodeLabeler {
   // Throws common::ConfigError when the task has no Eq. 7 constants, reward::ModelFileError for a
   // bad prior.
   FlamEpisodeLabeler(const FlamRewardSettings& settings, const std::string& task_id,
-                     int max_episode_steps, uint64_t run_seed);
+                     uint64_t run_seed);
   ~FlamEpisodeLabeler() override;
 
   double Label(uint64_t episode, std::span<const float> poses, std::span<const float> task_reward,

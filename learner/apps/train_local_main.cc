@@ -75,8 +75,7 @@ int main(int argc, char** argv) {
     learner::Trainer trainer(cfg, env);
     std::unique_ptr<learner::FlamEpisodeLabeler> labeler;
     if (full.flam.lambda != 0 || full.flam.stab_metrics) {
-      labeler = std::make_unique<learner::FlamEpisodeLabeler>(full.flam, cfg.task,
-                                                              env.max_episode_steps(), cfg.seed);
+      labeler = std::make_unique<learner::FlamEpisodeLabeler>(full.flam, cfg.task, cfg.seed);
       trainer.set_labeler(labeler.get());
       const auto& p = labeler->params();
       spdlog::info("FLAM: R = R_T + {} * {} / {} * R_S, segments of {} steps, prior {}", p.lambda,

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/flam_reward.h"
+
 namespace flam::learner {
 namespace {
 
@@ -156,10 +158,9 @@ void TrainingRewards(const msg::LabelledSegment& s, double lambda, std::vector<f
     for (size_t t = 0; t < n; ++t) out[t] = s.reward()[t];
     return;
   }
-  // Eq. 7: R = R_T + lambda * q / l_e * R_S.
-  const double scale = lambda * s.expected_return() / s.max_episode_length();
   for (size_t t = 0; t < n; ++t) {
-    out[t] = static_cast<float>(s.task_reward()[t] + scale * s.stab_reward()[t]);
+    out[t] = static_cast<float>(common::FlamReward(s.task_reward()[t], s.stab_reward()[t], lambda,
+                                                   s.expected_return(), s.max_episode_length()));
   }
 }
 

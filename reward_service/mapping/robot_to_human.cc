@@ -1,8 +1,10 @@
 #include "reward_service/mapping/robot_to_human.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace flam::reward {
 
@@ -15,29 +17,29 @@ const double kShoulderTilt = 2 * std::atan2(0.216438, 0.976296);
 
 // clang-format off
 const std::array<RobotJoint, kNumRobotJoints> kRobotJoints = {{
-    {"left_hip_yaw", -1, {0, 0, 1}},
-    {"left_hip_roll", 0, {1, 0, 0}},
-    {"left_hip_pitch", 1, {0, 1, 0}},
-    {"left_knee", 2, {0, 1, 0}},
-    {"left_ankle", 3, {0, 1, 0}},
-    {"right_hip_yaw", -1, {0, 0, 1}},
-    {"right_hip_roll", 5, {1, 0, 0}},
-    {"right_hip_pitch", 6, {0, 1, 0}},
-    {"right_knee", 7, {0, 1, 0}},
-    {"right_ankle", 8, {0, 1, 0}},
-    {"torso", -1, {0, 0, 1}},
-    {"left_shoulder_pitch", 10, {0, std::cos(kShoulderTilt), std::sin(kShoulderTilt)}},
-    {"left_shoulder_roll", 11, {1, 0, 0}},
-    {"left_shoulder_yaw", 12, {0, 0, 1}},
-    {"left_elbow", 13, {0, 1, 0}},
-    {"right_shoulder_pitch", 10, {0, std::cos(kShoulderTilt), -std::sin(kShoulderTilt)}},
-    {"right_shoulder_roll", 15, {1, 0, 0}},
-    {"right_shoulder_yaw", 16, {0, 0, 1}},
-    {"right_elbow", 17, {0, 1, 0}},
+    {"left_hip_yaw", -1, {0, 0, 1}, -0.43, 0.43},
+    {"left_hip_roll", 0, {1, 0, 0}, -0.43, 0.43},
+    {"left_hip_pitch", 1, {0, 1, 0}, -3.14, 2.53},
+    {"left_knee", 2, {0, 1, 0}, -0.26, 2.05},
+    {"left_ankle", 3, {0, 1, 0}, -0.87, 0.52},
+    {"right_hip_yaw", -1, {0, 0, 1}, -0.43, 0.43},
+    {"right_hip_roll", 5, {1, 0, 0}, -0.43, 0.43},
+    {"right_hip_pitch", 6, {0, 1, 0}, -3.14, 2.53},
+    {"right_knee", 7, {0, 1, 0}, -0.26, 2.05},
+    {"right_ankle", 8, {0, 1, 0}, -0.87, 0.52},
+    {"torso", -1, {0, 0, 1}, -2.35, 2.35},
+    {"left_shoulder_pitch", 10, {0, std::cos(kShoulderTilt), std::sin(kShoulderTilt)}, -2.87, 2.87},
+    {"left_shoulder_roll", 11, {1, 0, 0}, -0.34, 3.11},
+    {"left_shoulder_yaw", 12, {0, 0, 1}, -1.3, 4.45},
+    {"left_elbow", 13, {0, 1, 0}, -1.25, 2.61},
+    {"right_shoulder_pitch", 10, {0, std::cos(kShoulderTilt), -std::sin(kShoulderTilt)}, -2.87, 2.87},
+    {"right_shoulder_roll", 15, {1, 0, 0}, -3.11, 0.34},
+    {"right_shoulder_yaw", 16, {0, 0, 1}, -4.45, 1.3},
+    {"right_elbow", 17, {0, 1, 0}, -1.25, 2.61},
     // h1hand_pos.xml: body left_hand (quat 0 1 0 1) turns its z axis onto the elbow link's x axis
     // (the forearm); left_wrist_yaw is about +z, right_wrist_yaw about -z.
-    {"left_wrist_yaw", 14, {1, 0, 0}},
-    {"right_wrist_yaw", 18, {-1, 0, 0}},
+    {"left_wrist_yaw", 14, {1, 0, 0}, -0.15, 1.57},
+    {"right_wrist_yaw", 18, {-1, 0, 0}, -0.15, 1.57},
 }};
 
 const std::array<int, kNumJoints> kHumanFromRobot = {
@@ -85,22 +87,62 @@ const std::array<Mat3, kNumJoints>& AlignedRestGlobal() {
   return aligned_rest;
 }
 
-void ProjectToRobotJoints(BodyPose& pose) {
-  const auto& a = AlignedRestGlobal();
-  for (int j = 1; j < kNumJoints; ++j) {
-    if (kHumanFromRobot[j] == kUnmapped || j == kLeftWrist || j == kRightWrist) {
-      pose.local[j] = a[kParents[j]].Transposed() * a[j];
-    }
+void SwapRobotSides(std::span<float> q) {
+  // Pose slots 0-4 / 5-9 (legs), 11-14 / 15-18 (arms), 19 / 20 (wrist yaws).
+  constexpr std::array<std::pair<int, int>, 10> kPairs = {
+      {{0, 5}, {1, 6}, {2, 7}, {3, 8}, {4, 9}, {11, 15}, {12, 16}, {13, 17}, {14, 18}, {19, 20}}};
+  for (auto [l, r] : kPairs) {
+    std::swap(q[msg::kPoseFirstJoint + static_cast<size_t>(l)],
+              q[msg::kPoseFirstJoint + static_cast<size_t>(r)]);
   }
 }
 
-void RobotToHuman::Map(std::span<const float> q, BodyPose& pose, BodyState& state) const {
-  if (q.size() != msg::kRobotPoseDim) {
-    throw std::invalid_argument("robot pose has " + std::to_string(q.size()) +
+void ProjectToRobotJoints(const Skeleton& skeleton, BodyPose& pose) {
+  BodyState s;
+  skeleton.ForwardKinematics(pose, s);
+  const auto& aligned = AlignedRestGlobal();
+  const auto& p = s.position;
+  // Torso frame from the thorax: z along pelvis -> neck, y along the shoulder line.
+  const Vec3 up = Normalized(p[kNeck] - (p[kLeftHip] + p[kRightHip]) * 0.5, {0, 0, 1});
+  const Vec3 pelvis_left = s.global[kPelvis].Column(1);
+  auto left_of = [&](Vec3 v) {
+    v = v - up * Dot(v, up);
+    return Normalized(v, Normalized(pelvis_left - up * Dot(pelvis_left, up), {0, 1, 0}));
+  };
+  const Vec3 torso_left = left_of(p[kLeftShoulder] - p[kRightShoulder]);
+  const Vec3 hip_left = left_of(pelvis_left);
+  const Mat3 torso = Mat3::FromColumns(Cross(torso_left, up), torso_left, up);
+  const Mat3 pelvis = Mat3::FromColumns(Cross(hip_left, up), hip_left, up);
+
+  std::array<Mat3, kNumJoints> g = s.global;
+  g[kPelvis] = pelvis;
+  for (int j = 1; j < kNumJoints; ++j) {
+    const int parent = kParents[j];
+    if (j == kSpine1) {
+      g[j] = torso * aligned[j];
+    } else if (kHumanFromRobot[j] == kUnmapped || j == kLeftWrist || j == kRightWrist) {
+      g[j] = g[parent] * aligned[parent].Transposed() * aligned[j];
+    }
+    // Hips, knees, ankles, shoulders, elbows: world rotation kept (g = s.global).
+  }
+  Skeleton::LocalFromGlobal(g, pose.local);
+}
+
+void RobotToHuman::Map(std::span<const float> q_in, BodyPose& pose, BodyState& state) const {
+  if (q_in.size() != msg::kRobotPoseDim) {
+    throw std::invalid_argument("robot pose has " + std::to_string(q_in.size()) +
                                 " values, expected " + std::to_string(msg::kRobotPoseDim));
   }
-  const Mat3 base = MatFromQuat({q[msg::kPoseBaseQuat], q[msg::kPoseBaseQuat + 1],
-                                 q[msg::kPoseBaseQuat + 2], q[msg::kPoseBaseQuat + 3]});
+  std::array<float, msg::kRobotPoseDim> q;
+  std::copy(q_in.begin(), q_in.end(), q.begin());
+  Mat3 base = MatFromQuat({q[msg::kPoseBaseQuat], q[msg::kPoseBaseQuat + 1],
+                           q[msg::kPoseBaseQuat + 2], q[msg::kPoseBaseQuat + 3]});
+  if (options_.official_quirks) {
+    SwapRobotSides(q);
+    // C: x -> y, y -> z, z -> x (columns are the images of the axes).
+    const Mat3 c = Mat3::FromColumns({0, 1, 0}, {0, 0, 1}, {1, 0, 0});
+    base = c * base * c.Transposed();
+  }
   std::array<Mat3, kNumRobotJoints> link;
   for (int i = 0; i < kNumRobotJoints; ++i) {
     const Mat3& parent = kRobotJoints[i].parent < 0 ? base : link[kRobotJoints[i].parent];

@@ -31,6 +31,10 @@ struct RigTable {
   std::string_view name;
   double metres_per_unit;
   bool drop_first_frame;  // cgspeed: frame 0 is a synthetic T-pose
+  // How far forward this rig's upper body leans compared with CMU's own skeleton (ASF/AMC) in the
+  // same trial, on average (deg); Retarget turns the upper body back by it about the hip line.
+  // Measured on the trials present in both (docs/reward.md, "Rigs").
+  double thorax_lean_deg;
   std::array<JointSource, kNumJoints> joints;
 };
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "reward_service/mapping/human_to_robot.h"
+
 namespace flam::reward {
 
 std::string TaskName(std::string_view id) {
@@ -29,6 +31,24 @@ bool LookupTask(const RewardConfig& c, std::string_view task_id, TaskRewardParam
   return true;
 }
 
+Distance ParseDistance(const RewardConfig& c) {
+  if (c.distance == "joint_angles") return Distance::kJointAngles;
+  if (c.distance != "world_pose") {
+    throw common::ConfigError("config key 'reward.distance': value '" + c.distance +
+                              "' is not one of world_pose, joint_angles");
+  }
+  if (c.official_quirks) {
+    throw common::ConfigError(
+        "config key 'reward.official_quirks': true needs reward.distance joint_angles (the "
+        "official code's comparison); it is world_pose");
+  }
+  return Distance::kWorldPose;
+}
+
+const std::array<int, kWorldPoseJoints> kWorldPoseJointList = {
+    kPelvis,    kSpine1,     kLeftHip,      kRightHip,      kLeftKnee,  kLeftAnkle,
+    kRightKnee, kRightAnkle, kLeftShoulder, kRightShoulder, kLeftElbow, kRightElbow};
+
 double JointDistanceSq(const RewardConfig& c, const JointPoses& a, const JointPoses& b, int j) {
   double rot = 0;
   for (int col = 0; col < 2; ++col) {
@@ -41,15 +61,31 @@ double JointDistanceSq(const RewardConfig& c, const JointPoses& a, const JointPo
   return c.rotation_weight * rot + Dot(dp, dp) / (c.position_unit_m * c.position_unit_m);
 }
 
-FrameScore ScoreFrame(const RewardConfig& c, const JointPoses& mapped,
+FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses& mapped,
                       const JointPoses& reconstructed) {
   FrameScore s;
-  for (int j = 0; j < kNumJoints; ++j) {
-    if (Gamma(c, JointDistanceSq(c, mapped, reconstructed, j)) > 0) ++s.similar_joints;  // Eq. 4
+  double per_joint = c.joint_reward;
+  if (distance == Distance::kWorldPose) {
+    for (int j : kWorldPoseJointList) {
+      if (Gamma(c, JointDistanceSq(c, mapped, reconstructed, j)) > 0) ++s.similar_joints;  // Eq. 4
+    }
+    per_joint *= static_cast<double>(kNumBodyAngles) / kWorldPoseJoints;
+  } else {
+    BodyAngles q, q_hat;
+    RobotAnglesFromHuman(mapped.rotation, q, nullptr, c.official_quirks);
+    RobotAnglesFromHuman(reconstructed.rotation, q_hat, &q, c.official_quirks);
+    if (c.official_quirks) {
+      // The official F_M^-1 writes the right arm into slots its selector never reads.
+      for (int i = 15; i < kNumBodyAngles; ++i) q_hat[static_cast<size_t>(i)] = 0;
+    }
+    for (int i = 0; i < kNumBodyAngles; ++i) {
+      const double d = q[static_cast<size_t>(i)] - q_hat[static_cast<size_t>(i)];
+      if (d * d < c.joint_threshold) ++s.similar_joints;  // Eq. 4, the official strict test
+    }
   }
   // Eq. 3 as count * r_j (every Gamma is r_j or 0): 15 * 0.1 is exactly 1.5 = t_s, where a running
   // sum of fifteen 0.1s could round below it.
-  const double f_s = s.similar_joints * c.joint_reward;
+  const double f_s = s.similar_joints * per_joint;
   s.f_s = static_cast<float>(f_s);
   s.r_s = static_cast<float>(StabilizingReward(c, f_s));  // Eq. 5
   return s;

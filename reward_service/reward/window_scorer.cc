@@ -36,7 +36,7 @@ void WindowScorer::Score(const std::vector<std::vector<BodyState>>& windows,
       const size_t at = i * per + f * kFeatureDim;
       DecodeFrame(std::span<const float>(&cond_[at], kFeatureDim), mapped);
       DecodeFrame(std::span<const float>(&recon_[at], kFeatureDim), recon);
-      out[i][f] = ScoreFrame(config_, mapped, recon);
+      out[i][f] = ScoreFrame(config_, distance_, mapped, recon);
     }
   }
 }

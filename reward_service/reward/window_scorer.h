@@ -13,8 +13,9 @@ namespace flam::reward {
 
 class WindowScorer {
  public:
+  // Throws common::ConfigError for an inconsistent config (ParseDistance).
   WindowScorer(MotionPrior& prior, RewardConfig config)
-      : prior_(prior), config_(std::move(config)) {}
+      : prior_(prior), config_(std::move(config)), distance_(ParseDistance(config_)) {}
 
   // windows[i]: 1..frames states (the mapped motion); seeds[i]: its noise seed.
   // out[i][f]: the score of windows[i][f].
@@ -27,6 +28,7 @@ class WindowScorer {
  private:
   MotionPrior& prior_;
   RewardConfig config_;
+  Distance distance_;
   std::vector<float> cond_, recon_;  // reused across calls
 };
 

@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <map>
 #include <numbers>
+#include <random>
 #include <vector>
+
+#include "reward_service/mapping/human_to_robot.h"
+#include "reward_service/motion/retarget.h"
+#include "test_util.h"
 
 namespace flam::reward {
 namespace {
@@ -166,13 +173,174 @@ TEST(RobotToHuman, ARobotLyingOnItsBackMapsToAHumanLyingOnItsBack) {
   EXPECT_GT(m.state.global[kHead].Column(0).z, 0.99);  // the face looks up too
 }
 
-TEST(RobotToHuman, ProjectionKeepsOnlyWhatTheRobotDrives) {
-  BodyPose p;
-  for (auto& l : p.local) l = RotX(0.3);
-  ProjectToRobotJoints(p);
-  EXPECT_NEAR(RotationAngleBetween(p.local[kNeck], Mat3::Identity()), 0, 1e-12);
-  EXPECT_NEAR(RotationAngleBetween(p.local[kLeftFoot], Mat3::Identity()), 0, 1e-12);
-  EXPECT_NEAR(RotationAngleBetween(p.local[kLeftKnee], RotX(0.3)), 0, 1e-12);
+// A random pose inside the H1's joint ranges, upright or not.
+std::vector<float> RandomRobotPose(std::mt19937_64& rng, bool tilt) {
+  auto q = ZeroPose(0.9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < kNumRobotJoints; ++i) {
+    const auto& j = kRobotJoints[i];
+    q[msg::kPoseFirstJoint + i] = static_cast<float>(j.lo + (j.hi - j.lo) * u(rng));
+  }
+  const Quat b = QuatFromMat(AxisAngle({u(rng) - 0.5, u(rng) - 0.5, 1}, tilt ? 2 * u(rng) : 0));
+  q[msg::kPoseBaseQuat] = static_cast<float>(b.w);
+  q[msg::kPoseBaseQuat + 1] = static_cast<float>(b.x);
+  q[msg::kPoseBaseQuat + 2] = static_cast<float>(b.y);
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(b.z);
+  return q;
+}
+
+TEST(RobotToHuman, ProjectionLeavesEveryRobotPoseAsItIs) {
+  // The robot's domain is a fixed point of the projection: whatever F_M produces, the projection
+  // (which reads the thorax from joint positions) rebuilds exactly.
+  std::mt19937_64 rng(7);
+  const Skeleton sk = Skeleton::Winter(1.78);
+  for (int k = 0; k < 50; ++k) {
+    auto q = RandomRobotPose(rng, k % 2 == 1);
+    Set(q, "left_wrist_yaw", 0);  // the H1 without hands: wrists follow the elbows
+    Set(q, "right_wrist_yaw", 0);
+    const Mapped m = Map(q);
+    BodyPose projected = m.pose;
+    ProjectToRobotJoints(sk, projected);
+    for (int j = 0; j < kNumJoints; ++j) {
+      ASSERT_NEAR(RotationAngleBetween(projected.local[j], m.pose.local[j]), 0, 1e-6)
+          << kJointNames[j] << " of pose " << k;
+    }
+  }
+}
+
+TEST(RobotToHuman, ProjectionCarriesABentSpineOnThePelvisAndKeepsTheLimbsInTheWorld) {
+  const Skeleton sk = Skeleton::Winter(1.78);
+  BodyPose pose;
+  pose.root = {0, 0, 1.0};
+  for (auto& l : pose.local) l = Mat3::Identity();
+  pose.local[kSpine1] = RotY(0.6);  // bent forward at the waist by 34 deg
+  pose.local[kSpine2] = RotY(0.1);
+  pose.local[kLeftShoulder] = RotX(-1.2);
+  pose.local[kLeftElbow] = RotZ(-0.9);
+  pose.local[kLeftKnee] = RotY(0.5);
+  pose.local[kNeck] = RotZ(0.4);  // the H1 has no neck: reset to the torso
+  BodyState before, after;
+  sk.ForwardKinematics(pose, before);
+  ProjectToRobotJoints(sk, pose);
+  sk.ForwardKinematics(pose, after);
+  const Vec3 hips = (before.position[kLeftHip] + before.position[kRightHip]) * 0.5;
+  const Vec3 thorax = Normalized(before.position[kNeck] - hips);
+  // The pelvis and the torso both take the thorax direction as up, and differ by a yaw only.
+  EXPECT_NEAR(Dot(after.global[kPelvis].Column(2), thorax), 1, 1e-9);
+  EXPECT_NEAR(Dot(after.global[kSpine1].Column(2), thorax), 1, 1e-9);
+  EXPECT_NEAR(Dot(after.global[kHead].Column(2), thorax), 1, 1e-9);
+  for (int j : {kLeftHip, kLeftKnee, kLeftAnkle, kRightHip, kLeftShoulder, kLeftElbow}) {
+    EXPECT_NEAR(RotationAngleBetween(after.global[j], before.global[j]), 0, 1e-6) << kJointNames[j];
+  }
+  EXPECT_NEAR(RotationAngleBetween(after.global[kLeftWrist], after.global[kLeftElbow]), 0, 1e-6);
+  EXPECT_NEAR(RotationAngleBetween(after.global[kLeftFoot], after.global[kLeftAnkle]), 0, 1e-6);
+  EXPECT_NEAR(Norm(after.position[kPelvis] - before.position[kPelvis]), 0, 1e-12);
+}
+
+TEST(HumanToRobot, TheInverseMapReturnsTheRobotAnglesThatMadeThePose) {
+  std::mt19937_64 rng(11);
+  const int n = 400;
+  for (int k = 0; k < n; ++k) {
+    const auto q = RandomRobotPose(rng, k % 2 == 1);
+    const Mapped m = Map(q);
+    BodyAngles got;
+    RobotAnglesFromHuman(m.state.global, got);
+    // Without a hint the solution inside the ranges is taken; where both Euler solutions of a
+    // ball joint are inside (wide shoulder ranges) it may be the other one, which is the same
+    // link rotation: mapping it again gives the same human pose.
+    std::vector<float> again = q;
+    for (int i = 0; i < kNumBodyAngles; ++i) {
+      again[msg::kPoseFirstJoint + static_cast<size_t>(i)] = got[static_cast<size_t>(i)];
+    }
+    const Mapped m2 = Map(again);
+    for (int j = 0; j < kNumJoints; ++j) {
+      ASSERT_NEAR(RotationAngleBetween(m2.state.global[j], m.state.global[j]), 0, 1e-4)
+          << kJointNames[j] << " of pose " << k;
+    }
+    // With the robot's own angles as the hint, every angle comes back.
+    BodyAngles hint;
+    for (int i = 0; i < kNumBodyAngles; ++i) {
+      hint[static_cast<size_t>(i)] = q[msg::kPoseFirstJoint + static_cast<size_t>(i)];
+    }
+    RobotAnglesFromHuman(m.state.global, got, &hint);
+    for (int i = 0; i < kNumBodyAngles; ++i) {
+      ASSERT_NEAR(got[static_cast<size_t>(i)], hint[static_cast<size_t>(i)], 1e-4)
+          << kRobotJoints[i].name << " of pose " << k;
+    }
+  }
+}
+
+TEST(HumanToRobot, AHingeTakesTheAngleNearestItsAxis) {
+  // A knee the prior also twisted by 0.3 rad keeps its flexion.
+  auto q = ZeroPose();
+  Set(q, "left_knee", 0.7);
+  Mapped m = Map(q);
+  m.state.global[kLeftKnee] = m.state.global[kLeftKnee] * AxisAngle({0, 0, 1}, 0.3);
+  BodyAngles got;
+  RobotAnglesFromHuman(m.state.global, got);
+  EXPECT_NEAR(got[3], 0.7, 0.05);
+}
+
+TEST(RobotToHuman, OfficialQuirksMirrorTheSidesAndTurnTheRootAboutTheWrongAxes) {
+  static const RobotToHuman quirky(Skeleton::Winter(1.78), MappingOptions{true});
+  auto q = ZeroPose();
+  Set(q, "left_knee", 1.0);
+  Set(q, "right_elbow", 0.4);
+  // Robot yaw of +30 deg.
+  const Quat yaw = QuatFromMat(RotZ(kPi / 6));
+  q[msg::kPoseBaseQuat] = static_cast<float>(yaw.w);
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(yaw.z);
+  Mapped m;
+  quirky.Map(q, m.pose, m.state);
+  // The robot's left knee bends the human's right knee; the right elbow moves the left one.
+  EXPECT_GT(RotationAngleBetween(m.state.global[kRightHip], m.state.global[kRightKnee]), 0.99);
+  EXPECT_LT(RotationAngleBetween(m.state.global[kLeftHip], m.state.global[kLeftKnee]), 1e-6);
+  // A yaw becomes a roll: the human's up axis tilts 30 deg towards its right (-y).
+  const Vec3 up = m.state.global[kPelvis].Column(2);
+  EXPECT_NEAR(up.y, -0.5, 1e-6);
+  EXPECT_NEAR(up.z, std::sqrt(3.0) / 2, 1e-6);
+  // The inverse undoes the mirror: the angles come back on the robot's own sides.
+  BodyAngles got;
+  RobotAnglesFromHuman(m.state.global, got, nullptr, true);
+  EXPECT_NEAR(got[3], 1.0, 1e-5);   // left knee
+  EXPECT_NEAR(got[18], 0.4, 1e-5);  // right elbow
+  EXPECT_NEAR(got[8], 0.0, 1e-5);   // right knee
+}
+
+struct Posture {
+  double torso_lean_deg = 0, upper_arm_deg = 0;
+};
+// Mean over the clip of the torso's lean from vertical and of the upper arms' angle from hanging.
+Posture MeanPosture(const Skeleton& sk, const Clip& clip) {
+  Posture p;
+  const auto states = ComputeStates(sk, clip);
+  for (const auto& s : states) {
+    p.torso_lean_deg += std::acos(std::clamp(s.global[kSpine1].Column(2).z, -1.0, 1.0));
+    for (auto [sh, el] : {std::pair{kLeftShoulder, kLeftElbow}, {kRightShoulder, kRightElbow}}) {
+      const Vec3 arm = Normalized(s.position[el] - s.position[sh]);
+      p.upper_arm_deg += std::acos(std::clamp(-arm.z, -1.0, 1.0)) / 2;
+    }
+  }
+  const double scale = 180 / kPi / static_cast<double>(states.size());
+  return {p.torso_lean_deg * scale, p.upper_arm_deg * scale};
+}
+
+TEST(RobotToHuman, TheSameTrialProjectedFromTwoRigsHasTheSamePosture) {
+  FLAM_REQUIRE_SHARED(shared);
+  const Skeleton sk = Skeleton::Winter(1.78);
+  // CMU 02_02 (walk) and 02_06 (bend over, scoop) as the Reallusion retarget and as ASF/AMC.
+  for (auto [a, b] : {std::pair{"iclone_cmu/002_02.bvh", "cmu_asfamc/02_02.amc"},
+                      std::pair{"iclone_cmu/002_06.bvh", "cmu_asfamc/02_06.amc"}}) {
+    Clip ca = LoadClip(shared / "mocap" / a, sk), cb = LoadClip(shared / "mocap" / b, sk);
+    for (Clip* c : {&ca, &cb}) {
+      for (auto& f : c->frames) ProjectToRobotJoints(sk, f);
+    }
+    const Posture pa = MeanPosture(sk, ca), pb = MeanPosture(sk, cb);
+    std::cout << a << ": torso lean " << pa.torso_lean_deg << " deg, upper arm " << pa.upper_arm_deg
+              << " deg; " << b << ": " << pb.torso_lean_deg << ", " << pb.upper_arm_deg << "\n";
+    EXPECT_LT(std::abs(pa.torso_lean_deg - pb.torso_lean_deg), 5) << a;
+    EXPECT_LT(std::abs(pa.upper_arm_deg - pb.upper_arm_deg), 5) << a;
+  }
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+
+#include "reward_service/mapping/robot_to_human.h"
 
 namespace flam::reward {
 namespace {
@@ -51,19 +54,86 @@ TEST(StabilizingReward, RsIsFsFromTheSimilarityThresholdAndZeroBelow) {
   EXPECT_EQ(StabilizingReward(c, 1.4), 0.0);
 }
 
-TEST(StabilizingReward, FifteenSimilarJointsEarnTheRewardAndFourteenDoNot) {
+TEST(StabilizingReward, WorldPoseNeedsTenOfItsTwelveJointsAndCountsEachOnce) {
   const RewardConfig c;
+  ASSERT_EQ(ParseDistance(c), Distance::kWorldPose);
   JointPoses a = RestPoses(), b = RestPoses();
-  for (int j = 0; j < 7; ++j) b.position[j] = {1, 0, 1};  // 7 joints far off: 15 similar
-  FrameScore s = ScoreFrame(c, a, b);
+  // Joints outside the 12 (copies of spine1, wrists, toes) do not count.
+  for (int j : {kSpine2, kSpine3, kNeck, kHead, kLeftCollar, kLeftWrist, kLeftFoot}) {
+    b.position[j] = {1, 0, 1};
+  }
+  FrameScore s = ScoreFrame(c, Distance::kWorldPose, a, b);
+  EXPECT_EQ(s.similar_joints, 12);
+  EXPECT_FLOAT_EQ(s.f_s, 1.9f);  // 12 x 0.1 x 19/12: the same maximum as joint_angles
+  b.position[kLeftKnee] = {1, 0, 1};
+  b.position[kRightElbow] = {1, 0, 1};
+  s = ScoreFrame(c, Distance::kWorldPose, a, b);
+  EXPECT_EQ(s.similar_joints, 10);
+  EXPECT_NEAR(s.r_s, 10 * 0.1 * 19 / 12.0, 1e-6);
+  b.position[kPelvis] = {1, 0, 1};
+  s = ScoreFrame(c, Distance::kWorldPose, a, b);
+  EXPECT_EQ(s.similar_joints, 9);
+  EXPECT_EQ(s.r_s, 0.0f);  // 1.425 < t_s
+}
+
+// Poses of a robot configuration as the prior's decoder returns them (world rotations).
+JointPoses RobotPoses(const std::array<float, 19>& angles, double base_yaw = 0,
+                      MappingOptions options = {}) {
+  std::vector<float> q(msg::kRobotPoseDim, 0.0f);
+  q[msg::kPoseBaseQuat] = static_cast<float>(std::cos(base_yaw / 2));
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(std::sin(base_yaw / 2));
+  q[msg::kPoseBasePos + 2] = 0.98f;
+  for (size_t i = 0; i < angles.size(); ++i) q[msg::kPoseFirstJoint + i] = angles[i];
+  const RobotToHuman mapping(Skeleton::Winter(1.78), options);
+  BodyPose pose;
+  BodyState state;
+  mapping.Map(q, pose, state);
+  JointPoses p;
+  p.rotation = state.global;
+  p.position = state.position;
+  return p;
+}
+
+TEST(StabilizingReward, JointAnglesComparesTheNineteenHingesWithTheOfficialStrictTest) {
+  RewardConfig c;
+  c.distance = "joint_angles";
+  ASSERT_EQ(ParseDistance(c), Distance::kJointAngles);
+  std::array<float, 19> q{};
+  q[3] = q[8] = 0.8f;  // knees
+  const JointPoses a = RobotPoses(q);
+  FrameScore s = ScoreFrame(c, Distance::kJointAngles, a, a);
+  EXPECT_EQ(s.similar_joints, 19);
+  EXPECT_FLOAT_EQ(s.r_s, 1.9f);
+  // The root plays no part: a robot turned and lying down has the same angles.
+  EXPECT_EQ(ScoreFrame(c, Distance::kJointAngles, a, RobotPoses(q, 2.0)).similar_joints, 19);
+  // Four joints off by sqrt(0.1) rad or more fail (strict <), fifteen remain: R_S = 1.5.
+  auto off = q;
+  const float d = std::sqrt(0.1f) + 1e-4f;
+  off[0] += d;
+  off[10] += d;
+  off[14] += d;
+  off[18] -= d;
+  s = ScoreFrame(c, Distance::kJointAngles, a, RobotPoses(off));
   EXPECT_EQ(s.similar_joints, 15);
-  EXPECT_FLOAT_EQ(s.f_s, 1.5f);
   EXPECT_FLOAT_EQ(s.r_s, 1.5f);
-  b.position[7] = {1, 0, 1};
-  s = ScoreFrame(c, a, b);
-  EXPECT_EQ(s.similar_joints, 14);
-  EXPECT_FLOAT_EQ(s.f_s, 1.4f);
-  EXPECT_EQ(s.r_s, 0.0f);
+  off[3] += 0.5f;
+  EXPECT_EQ(ScoreFrame(c, Distance::kJointAngles, a, RobotPoses(off)).r_s, 0.0f);
+}
+
+TEST(StabilizingReward, OfficialQuirksScoreTheRightArmAgainstZero) {
+  RewardConfig c;
+  c.distance = "joint_angles";
+  c.official_quirks = true;
+  std::array<float, 19> q{};
+  q[18] = 0.5f;  // right elbow bent by 0.5 rad: (0.5 - 0)^2 > 0.1
+  // Mapped with the quirks, as the labeler does (mirror and root order).
+  const JointPoses a = RobotPoses(q, 0, MappingOptions{true});
+  EXPECT_EQ(ScoreFrame(c, Distance::kJointAngles, a, a).similar_joints, 18);
+  c.official_quirks = false;
+  EXPECT_EQ(ScoreFrame(c, Distance::kJointAngles, RobotPoses(q), RobotPoses(q)).similar_joints, 19);
+  RewardConfig bad;
+  bad.official_quirks = true;  // with world_pose
+  EXPECT_THROW(ParseDistance(bad), common::ConfigError);
 }
 
 TEST(StabilizingReward, CombinedRewardFollowsEquationSeven) {
@@ -94,6 +164,7 @@ TEST(StabilizingReward, ConstantsComeFromConfig) {
   ASSERT_TRUE(LookupTask(c, "h1-walk-v0", p));
   EXPECT_EQ(p.lambda, 0.5);
   EXPECT_THROW(common::LoadConfigFromString(c, "joint_treshold: 0.2\n"), common::ConfigError);
+  EXPECT_THROW(common::LoadConfigFromString(c, "distance: angles\n"), common::ConfigError);
 }
 
 }  // namespace

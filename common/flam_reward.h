@@ -1,0 +1,18 @@
+// FLAM's training reward, paper Eq. 7: R = R_T + lambda * q / l_e * R_S. The one definition every
+// process uses: the reward service when it labels a segment, the learner when it re-weights
+// labelled segments (--lambda), flam-train-local when it labels an episode. docs/reward.md.
+#pragma once
+
+namespace flam::common {
+
+// l_e of Eq. 7: the maximum episode length, 1000 for every task (paper Table I; the official code
+// passes 1000 for all tasks, also for the 500-step push and basketball).
+inline constexpr double kEq7EpisodeLength = 1000;
+
+// Eq. 7 for one transition: task reward r_t, stabilizing reward r_s of the state it reached.
+inline double FlamReward(double r_t, double r_s, double lambda, double q,
+                         double l_e = kEq7EpisodeLength) {
+  return r_t + lambda * q / l_e * r_s;
+}
+
+}  // namespace flam::common

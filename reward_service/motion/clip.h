@@ -16,6 +16,7 @@ struct Clip {
   std::string trial;  // CMU trial "SS_TT" (same trial in every source folder), "" if unknown
   double fps = kControlRateHz;
   bool mirrored = false;
+  std::string motion_type;  // held-out clips: walk, run, sit, reach or other
   std::vector<BodyPose> frames;
 };
 

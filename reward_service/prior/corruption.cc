@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "reward_service/mapping/robot_to_human.h"
-
 namespace flam::reward {
 
 namespace {
@@ -18,11 +16,6 @@ constexpr int kDriven[] = {kLeftHip,       kRightHip,  kSpine1,     kLeftKnee,
 
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 RandomAxis(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  return Normalized({n(rng), n(rng), n(rng)});
 }
 
 // Rotation vector with isotropic Gaussian components of std `sigma` rad.
@@ -43,21 +36,44 @@ void JointNoise(std::vector<BodyPose>& w, int valid, double sigma, bool per_fram
   }
 }
 
-void Occlude(std::vector<BodyPose>& w, int valid, int max_joints, std::mt19937_64& rng) {
-  const auto& a = AlignedRestGlobal();
-  const int n = std::uniform_int_distribution<int>(1, max_joints)(rng);
-  for (int k = 0; k < n; ++k) {
-    const int j = kDriven[std::uniform_int_distribution<int>(0, std::size(kDriven) - 1)(rng)];
-    const Mat3 rest = a[kParents[j]].Transposed() * a[j];
-    for (int f = 0; f < valid; ++f) w[f].local[j] = rest;
-  }
+// A constant height offset and per-frame jitter of the root, up to `max_m`.
+void RootNoise(std::vector<BodyPose>& w, int valid, double max_m, std::mt19937_64& rng) {
+  const double dz = Uniform(rng, -max_m, max_m);
+  std::normal_distribution<double> n(0, max_m / 3);
+  for (int f = 0; f < valid; ++f) w[f].root += Vec3{n(rng), n(rng), dz + n(rng)};
 }
 
-void PerturbLimb(std::vector<BodyPose>& w, int valid, double lo_deg, double hi_deg,
-                 std::mt19937_64& rng) {
-  const int j = kDriven[std::uniform_int_distribution<int>(0, std::size(kDriven) - 1)(rng)];
-  const Mat3 r = AxisAngle(RandomAxis(rng), Uniform(rng, lo_deg, hi_deg) * kDeg);
-  for (int f = 0; f < valid; ++f) w[f].local[j] = w[f].local[j] * r;
+// A joint turned where no human joint turns, held over the window or eased in: a thigh twisted
+// about its own axis, a knee or an elbow bent sideways, or a knee bent backwards.
+void Impossible(std::vector<BodyPose>& w, int valid, double lo_deg, double hi_deg,
+                std::mt19937_64& rng) {
+  const double a = Uniform(rng, lo_deg, hi_deg) * kDeg * (Uniform(rng, 0, 1) < 0.5 ? -1 : 1);
+  const bool left = Uniform(rng, 0, 1) < 0.5;
+  const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+  const int start =
+      Uniform(rng, 0, 1) < 0.5 ? 0 : std::uniform_int_distribution<int>(0, valid - 1)(rng);
+  for (int f = start; f < valid; ++f) {
+    const double k = std::min(1.0, static_cast<double>(f - start + 1) / 25);
+    switch (kind) {
+      case 0:  // the thigh bone runs along -z of the hip frame
+        w[f].local[left ? kLeftHip : kRightHip] =
+            w[f].local[left ? kLeftHip : kRightHip] * RotZ(k * a);
+        break;
+      case 1:  // knee flexion is about y: sideways is about x
+        w[f].local[left ? kLeftKnee : kRightKnee] =
+            w[f].local[left ? kLeftKnee : kRightKnee] * RotX(k * a);
+        break;
+      case 2:  // elbow flexion is about z of the shoulder frame, the upper arm along y: sideways is
+               // x
+        w[f].local[left ? kLeftElbow : kRightElbow] =
+            w[f].local[left ? kLeftElbow : kRightElbow] * RotX(k * a);
+        break;
+      default:  // the knee straightened and bent backwards by |a|
+        w[f].local[left ? kLeftKnee : kRightKnee] =
+            RotY(-k * std::abs(a)) * w[f].local[left ? kLeftKnee : kRightKnee];
+        break;
+    }
+  }
 }
 
 // Tips the whole body about a horizontal axis through the pelvis, either for the whole window or
@@ -93,23 +109,22 @@ std::string_view TestCorruptionName(TestCorruption c) {
 void CorruptForTraining(std::vector<BodyPose>& w, int valid, const CorruptionConfig& c,
                         std::mt19937_64& rng) {
   if (Uniform(rng, 0, 1) < c.p_clean) return;
-  const int kinds = Uniform(rng, 0, 1) < 0.7 ? 1 : 2;
+  const double total = c.w_small_noise + c.w_tip + c.w_impossible + c.w_jitter;
+  if (!(total > 0)) return;
+  const int kinds = Uniform(rng, 0, 1) < c.p_second ? 2 : 1;
   for (int k = 0; k < kinds; ++k) {
-    switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
-      case 0:
-        JointNoise(w, valid, Uniform(rng, 2, c.noise_max_deg) * kDeg, Uniform(rng, 0, 1) < 0.5,
-                   Uniform(rng, 0.2, 1.0), rng);
-        break;
-      case 1:
-        Occlude(w, valid, c.occlude_max_joints, rng);
-        break;
-      case 2:
-        PerturbLimb(w, valid, c.limb_min_deg, c.limb_max_deg, rng);
-        break;
-      case 3:
-        Tip(w, valid, Uniform(rng, c.tip_min_deg, c.tip_max_deg) * kDeg, Uniform(rng, 0, 1) < 0.5,
-            rng);
-        break;
+    double r = Uniform(rng, 0, total);
+    if ((r -= c.w_small_noise) < 0) {
+      JointNoise(w, valid, Uniform(rng, c.small_noise_min_deg, c.small_noise_max_deg) * kDeg,
+                 Uniform(rng, 0, 1) < 0.5, 1.0, rng);
+      RootNoise(w, valid, c.root_noise_max_m, rng);
+    } else if ((r -= c.w_tip) < 0) {
+      Tip(w, valid, Uniform(rng, c.tip_min_deg, c.tip_max_deg) * kDeg, Uniform(rng, 0, 1) < 0.5,
+          rng);
+    } else if ((r -= c.w_impossible) < 0) {
+      Impossible(w, valid, c.impossible_min_deg, c.impossible_max_deg, rng);
+    } else {
+      JointNoise(w, valid, Uniform(rng, c.jitter_min_deg, c.jitter_max_deg) * kDeg, true, 1.0, rng);
     }
   }
 }

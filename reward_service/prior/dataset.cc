@@ -16,9 +16,23 @@ bool Contains(const std::vector<std::string>& v, const std::string& s) {
 }
 }  // namespace
 
+std::string HeldoutType(const CorpusConfig& c, const std::string& trial) {
+  const std::pair<const char*, const std::vector<std::string>*> types[] = {
+      {"walk", &c.heldout_walk},
+      {"run", &c.heldout_run},
+      {"sit", &c.heldout_sit},
+      {"reach", &c.heldout_reach},
+      {"other", &c.heldout_other}};
+  for (const auto& [name, trials] : types) {
+    if (Contains(*trials, trial)) return name;
+  }
+  return "";
+}
+
 Corpus LoadCorpus(const std::filesystem::path& dir, const CorpusConfig& config,
                   const Skeleton& skeleton) {
   Corpus corpus;
+  std::vector<std::string> seen_trials;
   for (const auto& folder : config.folders) {
     const auto path = dir / folder;
     if (!std::filesystem::is_directory(path)) {
@@ -33,6 +47,10 @@ Corpus LoadCorpus(const std::filesystem::path& dir, const CorpusConfig& config,
     for (const auto& file : files) {
       const std::string trial = TrialFromFileName(file.stem().string());
       if (Contains(config.exclude_trials, trial)) continue;
+      if (config.one_copy_per_trial && !trial.empty() && Contains(seen_trials, trial)) {
+        corpus.duplicates.push_back(file.string());
+        continue;
+      }
       Clip clip;
       try {
         clip = LoadClip(file, skeleton);
@@ -45,8 +63,10 @@ Corpus LoadCorpus(const std::filesystem::path& dir, const CorpusConfig& config,
                                  std::to_string(config.min_seconds) + " s");
         continue;
       }
-      for (auto& f : clip.frames) ProjectToRobotJoints(f);
-      if (Contains(config.heldout_trials, trial)) {
+      if (!trial.empty()) seen_trials.push_back(trial);
+      for (auto& f : clip.frames) ProjectToRobotJoints(skeleton, f);
+      clip.motion_type = HeldoutType(config, trial);
+      if (!clip.motion_type.empty()) {
         corpus.heldout.push_back(std::move(clip));
       } else {
         if (config.mirror) corpus.train.push_back(Mirror(clip));

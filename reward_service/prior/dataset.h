@@ -17,34 +17,52 @@
 namespace flam::reward {
 
 struct CorpusConfig {
-  // Folders under `mocap_dir` whose .bvh / .amc files are read (one rig table per file, detected).
-  std::vector<std::string> folders = {"iclone_cmu", "cmu_cgspeed", "cmu_asfamc"};
+  // Folders under `mocap_dir` whose .bvh / .amc files are read (one rig table per file, detected),
+  // in order of preference: with one_copy_per_trial, a trial already read from an earlier folder
+  // is skipped (CMU's own ASF/AMC first, then the retargets).
+  std::vector<std::string> folders = {"cmu_asfamc", "cmu_cgspeed", "iclone_cmu"};
+  bool one_copy_per_trial = true;
   // Trials left out: subject 01's playground climbing and hanging is not ground-supported motion
   // (cmu_asfamc/README.md), so only its jumps (01_01) are kept.
   std::vector<std::string> exclude_trials = {"01_02", "01_03", "01_04", "01_05", "01_06",
                                              "01_07", "01_08", "01_09", "01_10", "01_11",
                                              "01_12", "01_13", "01_14"};
-  // Held-out trials, never trained on (a spread of walks, runs, dance, sport, bending).
-  std::vector<std::string> heldout_trials = {"02_02", "03_02", "05_05", "06_04",  "06_11", "07_03",
-                                             "07_11", "16_27", "16_53", "131_02", "02_06"};
+  // Held-out trials, never trained on, by motion type (the separation is reported per type).
+  std::vector<std::string> heldout_walk = {"02_02", "03_02", "07_03", "07_11", "16_27", "131_02"};
+  std::vector<std::string> heldout_run = {"16_53", "16_35", "09_03"};
+  std::vector<std::string> heldout_sit = {"75_18"};
+  std::vector<std::string> heldout_reach = {"02_06", "115_06"};
+  std::vector<std::string> heldout_other = {"05_05", "06_04", "06_11"};
   bool mirror = true;
   double min_seconds = 0.5;  // shorter clips are skipped
 
   template <class V>
   void Visit(V& v) {
-    v.Field("folders", folders, "mocap folders (relative to the mocap dir) to read");
+    v.Field("folders", folders,
+            "mocap folders (relative to the mocap dir) to read, preferred first");
+    v.Field("one_copy_per_trial", one_copy_per_trial,
+            "read a CMU trial from the first folder that has it only");
     v.Field("exclude_trials", exclude_trials, "CMU trials (SS_TT) not used at all");
-    v.Field("heldout_trials", heldout_trials, "CMU trials (SS_TT) kept out of training");
+    v.Field("heldout_walk", heldout_walk, "held-out CMU trials (SS_TT): walks");
+    v.Field("heldout_run", heldout_run, "held-out CMU trials: runs");
+    v.Field("heldout_sit", heldout_sit, "held-out CMU trials: sitting");
+    v.Field("heldout_reach", heldout_reach, "held-out CMU trials: bending and reaching");
+    v.Field("heldout_other", heldout_other, "held-out CMU trials: anything else");
     v.Field("mirror", mirror, "add left/right mirrored copies of training clips");
     v.Field("min_seconds", min_seconds, "skip clips shorter than this (s)",
             common::Range<double>{0, 60});
   }
 };
 
+// The motion type of a held-out trial ("walk", "run", "sit", "reach", "other"), or "" when the
+// trial is not held out.
+std::string HeldoutType(const CorpusConfig& config, const std::string& trial);
+
 struct Corpus {
-  std::vector<Clip> train;           // mirrored copies included
-  std::vector<Clip> heldout;         // not mirrored
-  std::vector<std::string> skipped;  // "file: reason"
+  std::vector<Clip> train;              // mirrored copies included
+  std::vector<Clip> heldout;            // not mirrored
+  std::vector<std::string> skipped;     // "file: reason"
+  std::vector<std::string> duplicates;  // files of trials already read from an earlier folder
 };
 
 // Reads every clip of the corpus. Files that fail to parse are skipped with their reason; an empty

@@ -26,6 +26,10 @@
 namespace flam::reward {
 
 inline constexpr uint32_t kModelFormatVersion = 1;
+// The projection the training data went through (robot_to_human.h ProjectToRobotJoints): "robot"
+// (flam-prior-cmu-v1: joints without a robot counterpart reset relative to their parent) or
+// "robot-world" (the world-space rule of docs/reward.md).
+inline constexpr const char* kProjection = "robot-world";
 
 class ModelFileError : public std::runtime_error {
  public:
@@ -45,7 +49,7 @@ struct PriorModelData {
   double skeleton_height = 0;
   std::array<Vec3, kNumJoints> rest{};  // skeleton rest joints (world, T-pose)
   int features = 0;                     // kFeatureDim
-  std::string projection;               // "robot": trained on mocap projected onto the H1 joints
+  std::string projection;               // kProjection: how the training mocap was projected
   std::vector<float> mean, std;         // per feature
   std::string training_json;            // how it was made (clips, split, steps, losses), as JSON
   std::vector<NamedTensor> tensors;

@@ -22,6 +22,7 @@ struct MotionPrior::Impl {
   std::vector<int> timesteps;
   torch::Tensor mean, std;
   bool checked_external = false;
+  int start_step = 0;
 
   torch::Tensor Denoise(const torch::Tensor& x, int step, const torch::Tensor& cond,
                         const torch::Tensor& cond_emb) {
@@ -49,7 +50,8 @@ void SetTorchThreads(int threads) { torch::set_num_threads(threads); }
 MotionPrior::MotionPrior(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MotionPrior::~MotionPrior() = default;
 
-std::unique_ptr<MotionPrior> MotionPrior::FromData(const PriorModelData& data, int sample_steps) {
+std::unique_ptr<MotionPrior> MotionPrior::FromData(const PriorModelData& data, int sample_steps,
+                                                   int start_step) {
   if (data.features != kFeatureDim) {
     throw ModelFileError(
         "motion prior '" + data.version + "' has " + std::to_string(data.features) +
@@ -66,7 +68,13 @@ std::unique_ptr<MotionPrior> MotionPrior::FromData(const PriorModelData& data, i
   LoadWeights(*impl->net, data.tensors, data.version);
   impl->net->eval();
   impl->alpha_bar = CosineAlphaBar(data.diffusion.train_steps);
-  impl->timesteps = DdimTimesteps(data.diffusion.train_steps,
+  if (start_step >= data.diffusion.train_steps) {
+    throw ModelFileError("motion prior '" + data.version + "': start_step " +
+                         std::to_string(start_step) + " is not below its " +
+                         std::to_string(data.diffusion.train_steps) + " diffusion steps");
+  }
+  impl->start_step = start_step;
+  impl->timesteps = DdimTimesteps(start_step > 0 ? start_step + 1 : data.diffusion.train_steps,
                                   sample_steps > 0 ? sample_steps : data.diffusion.sample_steps);
   impl->mean = torch::tensor(data.mean);
   impl->std = torch::tensor(data.std);
@@ -77,7 +85,7 @@ std::unique_ptr<MotionPrior> MotionPrior::Load(const PriorOptions& options) {
   const std::filesystem::path file = options.model_file.empty()
                                          ? common::FindDataFile(kDefaultPriorFile)
                                          : std::filesystem::path(options.model_file);
-  auto prior = FromData(ReadModelFile(file), options.sample_steps);
+  auto prior = FromData(ReadModelFile(file), options.sample_steps, options.start_step);
   if (!options.torchscript.empty()) {
     try {
       prior->impl_->external = torch::jit::load(options.torchscript);
@@ -85,6 +93,22 @@ std::unique_ptr<MotionPrior> MotionPrior::Load(const PriorOptions& options) {
     } catch (const c10::Error& e) {
       throw ModelFileError("cannot load TorchScript denoiser '" + options.torchscript +
                            "': " + e.what_without_backtrace());
+    }
+    // The contract is checked now, on one window of the mean motion, not at the first segment.
+    const int64_t f = prior->frames();
+    auto x = torch::zeros({1, f, kFeatureDim});
+    try {
+      torch::NoGradGuard no_grad;
+      const auto out = prior->impl_->Denoise(x, 0, x, {});
+      if (!torch::isfinite(out).all().item<bool>()) {
+        throw ModelFileError("returned non-finite values for the mean motion");
+      }
+    } catch (const std::exception& e) {
+      throw ModelFileError("TorchScript denoiser '" + options.torchscript +
+                           "' does not meet the contract forward(x_t: float32 [B, " +
+                           std::to_string(f) + ", " + std::to_string(kFeatureDim) +
+                           "], t: int64 [B], cond: same) -> float32 [B, " + std::to_string(f) +
+                           ", " + std::to_string(kFeatureDim) + "]: " + e.what());
     }
     prior->impl_->data.version +=
         "+ts:" + std::filesystem::path(options.torchscript).filename().string();
@@ -97,6 +121,7 @@ const Skeleton& MotionPrior::skeleton() const { return impl_->skeleton; }
 const PriorModelData& MotionPrior::data() const { return impl_->data; }
 int MotionPrior::frames() const { return impl_->data.network.frames; }
 int MotionPrior::sample_steps() const { return static_cast<int>(impl_->timesteps.size()); }
+int MotionPrior::start_step() const { return impl_->start_step; }
 int64_t MotionPrior::parameter_count() const {
   int64_t n = 0;
   for (const auto& p : impl_->net->parameters()) n += p.numel();
@@ -121,6 +146,11 @@ void MotionPrior::Reconstruct(std::span<const float> cond_in, std::span<const ui
     noise.push_back(torch::randn({f, kFeatureDim}, gen, torch::kFloat32));
   }
   auto x = torch::stack(noise);
+  if (m.start_step > 0) {
+    // SDEdit: the condition itself, noised to the first step.
+    const double ab = m.alpha_bar[m.start_step];
+    x = std::sqrt(ab) * cond + std::sqrt(1 - ab) * x;
+  }
   torch::Tensor cond_emb;
   if (!m.external) cond_emb = m.net->EncodeCondition(cond);
   torch::Tensor x0;

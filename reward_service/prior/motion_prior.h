@@ -27,6 +27,7 @@ struct PriorOptions {
   std::string model_file;  // empty: the committed default (reward_service/models/default.flamprior)
   std::string torchscript;  // optional external denoiser
   int sample_steps = 0;     // DDIM steps; 0 = the model's default
+  int start_step = 0;       // 0: sample from pure noise; t > 0: from the condition noised to t
 
   template <class V>
   void Visit(V& v) {
@@ -34,6 +35,9 @@ struct PriorOptions {
     v.Field("torchscript", torchscript, "external TorchScript denoiser (empty: built-in)");
     v.Field("sample_steps", sample_steps, "DDIM steps (0: the model's default)",
             common::Range<int>{0, 1000});
+    v.Field("start_step", start_step,
+            "0: DDIM from pure noise; t > 0: from the condition noised to step t (SDEdit)",
+            common::Range<int>{0, 100000});
   }
 };
 
@@ -46,10 +50,13 @@ inline constexpr const char* kDefaultPriorFile = "reward_service/models/default.
 
 class MotionPrior {
  public:
-  // Throws ModelFileError (bad or missing file, external module violating the contract).
+  // Throws ModelFileError (bad or missing file, an external module that does not load or violates
+  // the contract on one window of the mean motion: checked here, before any segment arrives).
   static std::unique_ptr<MotionPrior> Load(const PriorOptions& options);
-  // From an in-memory model (trainer, tests).
-  static std::unique_ptr<MotionPrior> FromData(const PriorModelData& data, int sample_steps = 0);
+  // From an in-memory model (trainer, tests). Throws ModelFileError when start_step is not below
+  // the model's train_steps.
+  static std::unique_ptr<MotionPrior> FromData(const PriorModelData& data, int sample_steps = 0,
+                                               int start_step = 0);
   ~MotionPrior();
   MotionPrior(const MotionPrior&) = delete;
   MotionPrior& operator=(const MotionPrior&) = delete;
@@ -59,6 +66,7 @@ class MotionPrior {
   const PriorModelData& data() const;
   int frames() const;
   int sample_steps() const;
+  int start_step() const;
   int64_t parameter_count() const;
 
   // cond: batch x frames x kFeatureDim features (not normalised); out: the reconstruction, same

@@ -8,6 +8,7 @@
 #include "common/log.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
+#include "reward_service/mapping/robot_to_human.h"
 #include "reward_service/motion/representation.h"
 #include "reward_service/prior/diffusion.h"
 #include "reward_service/prior/motion_prior.h"
@@ -55,6 +56,28 @@ void FitNormalization(const std::vector<float>& feats, int64_t rows, std::vector
   for (int k = 0; k < kFeatureDim; ++k) mean[k] = static_cast<float>(m[k]);
 }
 
+// A clean window of the training mixture: kinematic H1 motion (p_h1) or mocap, the latter held
+// still from a random frame (p_freeze) and with bent elbows (p_forearms); cut short with p_short.
+void SampleTrainingWindow(const TrainConfig& c, const Corpus& corpus, const RobotToHuman& mapping,
+                          double p_short, std::mt19937_64& rng, WindowPoses& wp) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int frames = c.network.frames;
+  if (u(rng) < c.stable.p_h1) {
+    SampleH1Window(mapping, frames, c.stable.p_sit, rng, wp.clean);
+    wp.valid = frames;
+    if (u(rng) < p_short) {
+      wp.valid = std::uniform_int_distribution<int>(10, frames)(rng);
+      FreezeFrom(wp.clean, wp.valid - 1, wp.valid);
+    }
+    return;
+  }
+  SampleWindow(corpus.train, frames, p_short, rng, wp);
+  if (u(rng) < c.stable.p_freeze) {
+    FreezeFrom(wp.clean, std::uniform_int_distribution<int>(0, wp.valid - 1)(rng), wp.valid);
+  }
+  if (u(rng) < c.stable.p_forearms) BendElbows(wp.clean, wp.valid, rng);
+}
+
 PriorModelData MakeModel(const TrainConfig& c, const Skeleton& sk, Denoiser& net,
                          const std::vector<float>& mean, const std::vector<float>& stdev,
                          const nlohmann::json& record) {
@@ -65,7 +88,7 @@ PriorModelData MakeModel(const TrainConfig& c, const Skeleton& sk, Denoiser& net
   d.skeleton_height = sk.height();
   d.rest = sk.rest_positions();
   d.features = kFeatureDim;
-  d.projection = "robot";
+  d.projection = kProjection;
   d.mean = mean;
   d.std = stdev;
   d.training_json = record.dump();
@@ -82,7 +105,12 @@ std::string TrainPrior(const TrainConfig& c) {
                                 ? Skeleton::Winter(c.skeleton_height)
                                 : Skeleton::FromRestJointsFile(c.skeleton_rest_file);
   const Corpus corpus = LoadCorpus(c.mocap_dir, c.corpus, skeleton);
+  const RobotToHuman mapping(skeleton);
   for (const auto& s : corpus.skipped) spdlog::warn("skipped {}", s);
+  if (!corpus.duplicates.empty()) {
+    spdlog::info("{} files hold trials already read from an earlier folder; not read again",
+                 corpus.duplicates.size());
+  }
   int64_t train_frames = 0, heldout_frames = 0;
   nlohmann::json record;
   for (const auto& clip : corpus.train) {
@@ -110,7 +138,7 @@ std::string TrainPrior(const TrainConfig& c) {
     WindowPoses wp;
     BodyState s0;
     for (int i = 0; i < n; ++i) {
-      SampleWindow(corpus.train, frames, 0, rng, wp);
+      SampleTrainingWindow(c, corpus, mapping, 0, rng, wp);
       skeleton.ForwardKinematics(wp.clean[0], s0);
       EncodeWindow(
           skeleton, wp.clean, wp.valid, s0,
@@ -141,7 +169,7 @@ std::string TrainPrior(const TrainConfig& c) {
   };
   for (step = 1; step <= c.steps && !common::ShutdownRequested(); ++step) {
     for (int i = 0; i < c.batch; ++i) {
-      SampleWindow(corpus.train, frames, c.p_short, rng, wp);
+      SampleTrainingWindow(c, corpus, mapping, c.p_short, rng, wp);
       wp.corrupted = wp.clean;
       CorruptForTraining(wp.corrupted, wp.valid, c.corruption, rng);
       for (int f = wp.valid; f < frames; ++f) wp.corrupted[f] = wp.corrupted[wp.valid - 1];
@@ -195,8 +223,8 @@ std::string TrainPrior(const TrainConfig& c) {
   if (c.eval_windows > 0 && !corpus.heldout.empty()) {
     auto prior = MotionPrior::FromData(MakeModel(c, skeleton, net, mean, stdev, record));
     WindowScorer scorer(*prior, c.reward);
-    const auto sep =
-        EvaluateSeparation(scorer, corpus.heldout, c.eval_windows, common::DeriveSeed(c.seed, {2}));
+    const auto sep = EvaluateSeparation(scorer, corpus.heldout, c.eval_windows,
+                                        common::DeriveSeed(c.seed, {2}), c.corruption);
     report = sep.ToJson();
     record["heldout_separation"] = nlohmann::json::parse(report);
     spdlog::info("held-out separation: {}", report);

@@ -10,6 +10,7 @@
 #include "reward_service/prior/corruption.h"
 #include "reward_service/prior/dataset.h"
 #include "reward_service/prior/prior_config.h"
+#include "reward_service/prior/stable_windows.h"
 #include "reward_service/reward/stabilizing_reward.h"
 
 namespace flam::reward {
@@ -17,7 +18,7 @@ namespace flam::reward {
 struct TrainConfig {
   std::string mocap_dir = "../shared/mocap";
   std::string output = "prior.flamprior";
-  std::string version = "flam-prior-cmu-v1";
+  std::string version = "flam-prior-cmu-v2";
   double skeleton_height = 1.78;   // m; legs match the H1 (pelvis -> ankle 0.974 m, h1_pos.xml)
   std::string skeleton_rest_file;  // optional SMPL-X rest joints (Skeleton::FromRestJointsFile)
   int steps = 4000;
@@ -37,6 +38,7 @@ struct TrainConfig {
   DiffusionConfig diffusion;
   CorpusConfig corpus;
   CorruptionConfig corruption;
+  StableWindowsConfig stable;
   RewardConfig reward;  // used for the held-out separation report only
 
   template <class V>
@@ -70,6 +72,7 @@ struct TrainConfig {
     v.Section("diffusion", diffusion);
     v.Section("corpus", corpus);
     v.Section("corruption", corruption);
+    v.Section("stable", stable);
     v.Section("reward", reward);
   }
 };

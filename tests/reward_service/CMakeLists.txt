@@ -9,6 +9,7 @@ flam_test(reward_service_tests
     motion_prior_test.cc
     stabilizing_reward_test.cc
     segment_labeler_test.cc
+    stable_windows_test.cc
     score_file_test.cc
   DEPS flam_reward
   LABELS reward

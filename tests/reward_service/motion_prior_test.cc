@@ -8,7 +8,9 @@
 
 #include "reward_service/mapping/robot_to_human.h"
 #include "reward_service/motion/retarget.h"
+#include "reward_service/prior/dataset.h"
 #include "reward_service/reward/separation.h"
+#include "reward_service/service/reward_config.h"
 #include "test_util.h"
 #include "tiny_prior.h"
 
@@ -19,7 +21,7 @@ namespace {
 std::vector<float> StandingWindow(const MotionPrior& prior, int copies) {
   BodyPose pose;
   pose.root = {0, 0, prior.skeleton().rest_positions()[kPelvis].z};
-  ProjectToRobotJoints(pose);
+  ProjectToRobotJoints(prior.skeleton(), pose);
   BodyState s;
   prior.skeleton().ForwardKinematics(pose, s);
   const int frames = prior.frames();
@@ -70,9 +72,8 @@ def forward(self, x_t: Tensor, t: Tensor, cond: Tensor) -> Tensor:
 )");
   wrong.save((dir / "flam_wrong.pt").string());
   options.torchscript = (dir / "flam_wrong.pt").string();
-  auto bad = MotionPrior::Load(options);
   try {
-    bad->Reconstruct(cond, seeds, out);
+    MotionPrior::Load(options);  // checked at start-up, not at the first segment
     FAIL();
   } catch (const ModelFileError& e) {
     EXPECT_NE(std::string(e.what()).find("contract"), std::string::npos) << e.what();
@@ -81,15 +82,20 @@ def forward(self, x_t: Tensor, t: Tensor, cond: Tensor) -> Tensor:
   EXPECT_THROW(MotionPrior::Load(options), ModelFileError);
 }
 
-// Issue 5: on held-out clips, clean frames are rewarded far more often than the same frames with
-// twisted legs, a tipped body or shaken joints; AUROC of F_S >= 0.9.
+// On held-out human clips (never trained on), per motion type and pooled: clean frames are
+// rewarded (>= 95%) and F_S separates them from the same frames with twisted legs, a tipped body or
+// shaken joints (AUROC >= 0.97), with the service's sampling and the default distance
+// (docs/reward.md, "Measuring the reward").
 TEST(MotionPrior, TheDefaultPriorSeparatesStableFromUnstableMotionOnHeldOutClips) {
   FLAM_REQUIRE_SHARED(shared);
   SetTorchThreads(1);
-  auto prior = MotionPrior::Load({});
+  PriorOptions options;
+  options.sample_steps = kServiceSampleSteps;
+  auto prior = MotionPrior::Load(options);
   const auto training = nlohmann::json::parse(prior->data().training_json);
   ASSERT_TRUE(training.contains("heldout_clips"));
   std::vector<Clip> clips;
+  const CorpusConfig corpus;
   for (const auto& name : training["heldout_clips"]) {
     const auto stem = shared / "mocap" / name.get<std::string>();
     for (const char* ext : {".bvh", ".amc"}) {
@@ -97,18 +103,35 @@ TEST(MotionPrior, TheDefaultPriorSeparatesStableFromUnstableMotionOnHeldOutClips
       path += ext;
       if (!std::filesystem::exists(path)) continue;
       clips.push_back(LoadClip(path, prior->skeleton()));
-      for (auto& f : clips.back().frames) ProjectToRobotJoints(f);
+      for (auto& f : clips.back().frames) ProjectToRobotJoints(prior->skeleton(), f);
+      clips.back().motion_type = HeldoutType(corpus, clips.back().trial);
     }
   }
-  ASSERT_GE(clips.size(), 5u);
+  ASSERT_GE(clips.size(), 10u);
   WindowScorer scorer(*prior, RewardConfig{});
   const SeparationResult r = EvaluateSeparation(scorer, clips, 12, 2024);
   std::cout << "separation on held-out clips: " << r.ToJson() << "\n";
-  EXPECT_GE(r.auroc_all, 0.9);
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_GT(r.clean_rewarded, 2 * r.corrupted_rewarded[k])
-        << TestCorruptionName(kTestCorruptions[k]);
+  EXPECT_GE(r.pooled.clean_rewarded, 0.95);
+  EXPECT_GE(r.pooled.auroc_all, 0.97);
+  for (const char* type : {"walk", "run", "sit", "reach"}) {
+    ASSERT_TRUE(r.by_type.count(type)) << type;
+    EXPECT_GE(r.by_type.at(type).clean_rewarded, 0.95) << type;
+    EXPECT_GE(r.by_type.at(type).auroc_all, 0.97) << type;
   }
+}
+
+TEST(MotionPrior, SdeditStartsFromTheNoisedConditionAndStaysDeterministic) {
+  SetTorchThreads(1);  // as every labelling worker
+  const auto data = testing::TinyPrior();
+  auto prior = MotionPrior::FromData(data, 3, 10);
+  EXPECT_EQ(prior->start_step(), 10);
+  const auto cond = StandingWindow(*prior, 1);
+  std::vector<float> a(cond.size()), b(cond.size());
+  const std::vector<uint64_t> seeds = {5};
+  prior->Reconstruct(cond, seeds, a);
+  prior->Reconstruct(cond, seeds, b);
+  EXPECT_EQ(a, b);
+  EXPECT_THROW(MotionPrior::FromData(data, 3, data.diffusion.train_steps), ModelFileError);
 }
 
 }  // namespace

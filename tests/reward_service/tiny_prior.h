@@ -36,7 +36,7 @@ inline PriorModelData TinyPrior(uint64_t seed = 3) {
   m.skeleton_height = sk.height();
   m.rest = sk.rest_positions();
   m.features = kFeatureDim;
-  m.projection = "robot";
+  m.projection = kProjection;
   m.mean.assign(kFeatureDim, 0.0f);
   m.std.assign(kFeatureDim, 0.5f);
   m.training_json = "{}";

@@ -12,6 +12,7 @@ flam_library(flam_sim
     sim/manipulation_tasks.cc
     sim/mujoco_util.cc
     sim/registry.cc
+    sim/scripted_motion.cc
     sim/task.cc
     sim/tolerance.cc
   DEPS

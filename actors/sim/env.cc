@@ -65,6 +65,9 @@ Env::Env(EnvSpec identity, LoadedModel loaded, std::unique_ptr<Task> task)
   result_.obs = obs_;
   result_.reward_terms = terms_;
 
+  if (const int b = mj_name2id(&m, mjOBJ_BODY, "support"); b >= 0)
+    support_mocap_ = m.body_mocapid[b];
+
   pose_qpos_adr_.assign(msg::kRobotPoseDim, -1);
   if (const int base = BaseJoint(m); base >= 0) {
     for (size_t k = 0; k < msg::kPoseFirstJoint; ++k) pose_qpos_adr_[k] = m.jnt_qposadr[base] + k;
@@ -97,6 +100,12 @@ std::span<const float> Env::Reset(uint64_t seed) {
   started_ = true;
   done_ = false;
   return obs_;
+}
+
+void Env::MoveSupport(std::span<const double, 3> pos, std::span<const double, 4> quat) {
+  if (support_mocap_ < 0) throw std::logic_error(spec_.id + ": this scene has no support");
+  std::copy(pos.begin(), pos.end(), data_->mocap_pos + 3 * support_mocap_);
+  std::copy(quat.begin(), quat.end(), data_->mocap_quat + 4 * support_mocap_);
 }
 
 void Env::ResetPhysics() {

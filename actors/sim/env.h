@@ -95,6 +95,12 @@ class Env {
   const StepResult& SetStateAndEvaluate(std::span<const double> qpos, std::span<const double> qvel,
                                         std::span<const double> ctrl = {});
 
+  // Scenes with a support (EnvOptions::support): true, and MoveSupport places the mocap body the
+  // pelvis is welded to (world position, quaternion w x y z); it holds until moved again or the
+  // next Reset (which puts it back at its model position). Throws std::logic_error without one.
+  bool has_support() const { return support_mocap_ >= 0; }
+  void MoveSupport(std::span<const double, 3> pos, std::span<const double, 4> quat);
+
   const mjModel& model() const { return *model_; }
   const mjData& data() const { return *data_; }
   std::span<const double> qpos() const { return {data_->qpos, static_cast<size_t>(model_->nq)}; }
@@ -119,8 +125,9 @@ class Env {
   std::vector<int> pose_qpos_adr_;     // per pose slot: qpos address, or -1
   std::vector<GravComp> gravcomp_;
   StepResult result_;
-  bool started_ = false;  // Reset was called
-  bool done_ = false;     // the episode terminated or was truncated
+  int support_mocap_ = -1;  // mocap index of the support body, or -1
+  bool started_ = false;    // Reset was called
+  bool done_ = false;       // the episode terminated or was truncated
 };
 
 }  // namespace flam::sim

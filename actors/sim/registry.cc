@@ -82,11 +82,21 @@ std::unique_ptr<Env> MakeEnv(std::string_view id, const EnvOptions& options) {
   identity.id = std::string(id);
   identity.robot = e.robot;
   identity.task = e.task;
+  if (options.support) {
+    if (!options.assets_dir.empty() || (e.robot != "h1" && e.robot != "h1hand") ||
+        (e.task != "stand" && e.task != "walk" && e.task != "run")) {
+      throw EnvError(
+          "a support (--support) needs a built-in h1 or h1hand stand, walk or run task; '" +
+          std::string(id) + "'" + (options.assets_dir.empty() ? "" : " with --assets") +
+          " has none");
+    }
+  }
   if (e.robot == "dmc") {
     return std::make_unique<Env>(identity, LoadBuiltIn("actors/models/cartpole.xml"),
                                  MakeCartpoleSwingupTask());
   }
-  LoadedModel model = options.assets_dir.empty()
+  LoadedModel model = options.support ? LoadBuiltIn("actors/scenes/" + e.robot + "_supported.xml")
+                      : options.assets_dir.empty()
                           ? LoadBuiltIn("actors/scenes/" + e.robot + "_" + e.task + ".xml")
                           : LoadHumanoidBenchEnv(options.assets_dir, e.robot, e.task);
   return std::make_unique<Env>(

@@ -25,6 +25,10 @@ namespace flam::sim {
 struct EnvOptions {
   // Humanoid-Bench's `humanoid_bench/assets` directory. Empty: use the built-in model and scene.
   std::filesystem::path assets_dir;
+  // Hold the robot's base with a support (a mocap body welded to the pelvis; Env::MoveSupport),
+  // for reference rollouts of a robot that cannot fall. Built-in h1/h1hand stand, walk and run
+  // only (their scene is the plain floor).
+  bool support = false;
 };
 
 // Every registered id, sorted.

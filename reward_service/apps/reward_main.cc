@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   std::string score, out, prior_file, torchscript, shard;
   int workers = 0;
   app.add_option("--score", score, "score this .bvh/.amc clip or .csv segment file and exit");
-  app.add_option("--out", out, "output prefix for --score (default: the input without extension)");
+  app.add_option("--out", out,
+                 "output prefix for --score (default: the input without extension + _scores)");
   app.add_option(
       "--prior", prior_file,
       "motion prior model file (default: the project's; = --set reward.prior.model_file)");
@@ -71,12 +72,15 @@ int main(int argc, char** argv) {
       auto prior = flam::reward::MotionPrior::Load(config.reward.prior);
       flam::reward::SegmentLabeler labeler(*prior, config.reward.equations);
       const std::filesystem::path input(score);
+      // Never the input's own name: a segment file is itself a .csv.
       const std::filesystem::path prefix =
-          out.empty() ? input.parent_path() / input.stem() : std::filesystem::path(out);
+          out.empty() ? input.parent_path() / (input.stem().string() + "_scores")
+                      : std::filesystem::path(out);
       const auto result = flam::reward::ScoreFile(input, prefix, labeler, config.run.seed);
-      spdlog::info("{}: {} frames, R_S > 0 on {:.1f}% of them (prior {}); wrote {} and {}", score,
-                   result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
-                   result.csv.string(), result.png.string());
+      spdlog::info(
+          "{}: {} transitions, R_S > 0 on {:.1f}% of them (prior {}, {} distance); wrote {} and {}",
+          score, result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
+          config.reward.equations.distance, result.csv.string(), result.png.string());
       return 0;
     }
 #if FLAM_REWARD_WITH_DDS

@@ -1,44 +1,29 @@
-// Offline scoring (flam-reward --score FILE): the per-frame stabilizing reward of a human mocap
-// clip
-// (.bvh, or .amc with its NN.asf beside it) or of a recorded robot segment file, written as CSV and
-// as a PNG plot.
-//
-// Segment file format (.csv): one header line, then one row per state at 50 Hz. The columns named
-// base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz and the 21 joint names of
-// idl/robot_pose.h (left_hip_yaw, ...) hold the robot pose in that layout (m, quaternion w-first,
-// rad); they may come in any order and other columns are ignored, except `task_reward` (R_T of the
-// transition into the row; row 0's is ignored) and `step`. A missing pose column is an error.
+// Offline scoring (flam-reward --score FILE): the stabilizing reward of every transition of a
+// recorded robot segment file (common/segment_file.h; flam-env --write-segments writes one) or of a
+// human mocap clip (.bvh, or .amc with its NN.asf beside it), labelled exactly as the reward
+// service labels the segments an actor cuts from the same episodes (LabelEpisode: segments of l_s
+// steps, actor 0, the episode ids of the file, the run seed), so the reward of a transition is that
+// of the state it reached and an episode's first row gets none. Written as CSV and a PNG plot.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
-#include <string>
 #include <vector>
 
 #include "reward_service/reward/segment_labeler.h"
 
 namespace flam::reward {
 
-// The column names of the pose layout, in pose order.
-std::vector<std::string> SegmentFilePoseColumns();
-
-struct SegmentFile {
-  std::vector<float> pose;          // rows x msg::kRobotPoseDim
-  std::vector<double> task_reward;  // rows (NaN where absent)
-  size_t rows = 0;
-};
-// Throws std::runtime_error naming the file and the missing column or bad value.
-SegmentFile ReadSegmentFile(const std::filesystem::path& path);
-void WriteSegmentFile(const std::filesystem::path& path, const SegmentFile& file);
-
 struct ScoreOutput {
   std::filesystem::path csv, png;
-  std::vector<FrameScore> scores;
-  double rewarded_fraction = 0;  // frames with R_S > 0
+  std::vector<FrameScore> scores;  // one per transition, episodes in file order
+  double rewarded_fraction = 0;    // transitions with R_S > 0
 };
 
-// Scores `input`, writing `<out_prefix>.csv` (frame, time_s, similar_joints, f_s, r_s) and
-// `<out_prefix>.png`. Throws on unreadable input.
+// Scores `input`, writing `<out_prefix>.csv` (episode, step, time_s, similar_joints, f_s, r_s; one
+// row per transition, `step` the state it reached) and `<out_prefix>.png`. `segment_steps` is l_s,
+// `run_seed` the run's seed. Throws on unreadable input.
 ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem::path& out_prefix,
-                      SegmentLabeler& labeler, uint64_t seed);
+                      SegmentLabeler& labeler, uint64_t run_seed, int segment_steps = 145);
 
 }  // namespace flam::reward

@@ -1,5 +1,6 @@
 #include "reward_service/reward/segment_labeler.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "common/seed.h"
@@ -24,7 +25,10 @@ std::vector<BodyState> MapRows(const RobotToHuman& mapping, std::span<const floa
 }  // namespace
 
 SegmentLabeler::SegmentLabeler(MotionPrior& prior, const RewardConfig& config, int max_batch)
-    : prior_(prior), scorer_(prior, config), mapping_(prior.skeleton()), max_batch_(max_batch) {}
+    : prior_(prior),
+      scorer_(prior, config),
+      mapping_(prior.skeleton(), MappingOptions{config.official_quirks}),
+      max_batch_(max_batch) {}
 
 void SegmentLabeler::RunJobs(const std::vector<std::vector<BodyState>>& states,
                              const std::vector<Job>& jobs, const std::vector<uint64_t>& seeds,
@@ -60,11 +64,13 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
   for (size_t i = 0; i < requests.size(); ++i) {
     const auto& r = requests[i];
     const size_t rows = static_cast<size_t>(r.n_steps) + 1;
-    if (r.n_steps < 1 || r.pose.size() != rows * msg::kRobotPoseDim ||
-        r.task_reward.size() != static_cast<size_t>(r.n_steps)) {
+    const bool sizes_ok =
+        r.pose.empty() ? r.states.size() == rows : r.pose.size() == rows * msg::kRobotPoseDim;
+    if (r.n_steps < 1 || !sizes_ok || r.task_reward.size() != static_cast<size_t>(r.n_steps)) {
       throw std::invalid_argument("SegmentLabeler: segment sizes do not match n_steps");
     }
-    states[i] = MapRows(mapping_, r.pose);
+    states[i] = r.pose.empty() ? std::vector<BodyState>(r.states.begin(), r.states.end())
+                               : MapRows(mapping_, r.pose);
     per_row[i].resize(rows);
     // Rows 1..n need scores; a short segment is one window over rows 0..n.
     const int begin = r.n_steps + 1 <= window ? 0 : 1;
@@ -94,27 +100,45 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
   }
 }
 
-std::vector<FrameScore> SegmentLabeler::ScoreStates(const std::vector<BodyState>& s,
-                                                    uint64_t seed) {
-  std::vector<std::vector<BodyState>> states = {s};
-  std::vector<std::vector<FrameScore>> per_row(1, std::vector<FrameScore>(s.size()));
-  std::vector<Job> jobs;
-  std::vector<uint64_t> seeds;
-  int k = 0;
-  for (const auto& span : TileWindows(0, static_cast<int>(s.size()), prior_.frames())) {
-    jobs.push_back({0, span});
-    seeds.push_back(common::DeriveSeed(seed, {static_cast<uint64_t>(k++)}));
+void LabelEpisode(SegmentLabeler& labeler, std::span<const float> poses,
+                  std::span<const BodyState> states, std::span<const float> task_reward,
+                  const TaskRewardParams& params, uint64_t run_seed, uint32_t actor_id,
+                  uint64_t episode_id, int segment_steps, EpisodeLabels& out) {
+  constexpr size_t kDim = msg::kRobotPoseDim;
+  const auto steps = static_cast<int>(task_reward.size());
+  const size_t rows = task_reward.size() + 1;
+  if ((poses.empty() ? states.size() : poses.size() / kDim) != rows || poses.size() % kDim != 0 ||
+      segment_steps < 1) {
+    throw std::invalid_argument("LabelEpisode: poses or states, task rewards and steps disagree");
   }
-  RunJobs(states, jobs, seeds, per_row);
-  return per_row[0];
-}
-
-std::vector<FrameScore> SegmentLabeler::ScorePoses(std::span<const float> rows, uint64_t seed) {
-  if (rows.size() % msg::kRobotPoseDim != 0) {
-    throw std::invalid_argument("pose rows must have " + std::to_string(msg::kRobotPoseDim) +
-                                " values each");
+  std::vector<SegmentRequest> requests;
+  for (int start = 0, k = 0; start < steps; start += segment_steps, ++k) {
+    const int n = std::min(segment_steps, steps - start);
+    SegmentRequest& r = requests.emplace_back();
+    const auto first = static_cast<size_t>(start), count = static_cast<size_t>(n + 1);
+    if (poses.empty()) {
+      r.states = states.subspan(first, count);
+    } else {
+      r.pose = poses.subspan(first * kDim, count * kDim);
+    }
+    r.task_reward = task_reward.subspan(first, static_cast<size_t>(n));
+    r.n_steps = n;
+    r.params = params;
+    r.seed = SegmentSeed(run_seed, actor_id, episode_id, static_cast<uint32_t>(k));
   }
-  return ScoreStates(MapRows(mapping_, rows), seed);
+  std::vector<SegmentLabels> labels;
+  labeler.Label(requests, labels);
+  out.stab_reward.clear();
+  out.reward.clear();
+  out.f_s.clear();
+  out.similar_joints.clear();
+  for (const auto& l : labels) {
+    out.stab_reward.insert(out.stab_reward.end(), l.stab_reward.begin(), l.stab_reward.end());
+    out.reward.insert(out.reward.end(), l.reward.begin(), l.reward.end());
+    out.f_s.insert(out.f_s.end(), l.f_s.begin(), l.f_s.end());
+    out.similar_joints.insert(out.similar_joints.end(), l.similar_joints.begin(),
+                              l.similar_joints.end());
+  }
 }
 
 }  // namespace flam::reward

@@ -27,6 +27,7 @@ uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
 
 struct SegmentRequest {
   std::span<const float> pose;         // (n_steps + 1) x msg::kRobotPoseDim
+  std::span<const BodyState> states;   // or the n_steps + 1 states already mapped (pose empty)
   std::span<const float> task_reward;  // n_steps
   int n_steps = 0;
   TaskRewardParams params;
@@ -40,6 +41,23 @@ struct SegmentLabels {
   std::vector<float> f_s;  // n_steps: F_S (Eq. 3)
 };
 
+struct EpisodeLabels {
+  std::vector<float> stab_reward, reward, f_s;  // one per transition (steps)
+  std::vector<uint8_t> similar_joints;
+};
+
+class SegmentLabeler;
+
+// Labels a whole episode (steps + 1 pose rows, or states) the way the reward service labels the
+// segments an actor cuts from it: segments of `segment_steps` transitions (n + 1 rows each,
+// consecutive segments sharing a row, the last one shorter), segment k seeded by
+// SegmentSeed(run_seed, actor_id, episode_id, k). flam-train-local and flam-reward --score label
+// with it. `poses` or `states` is given, the other is empty.
+void LabelEpisode(SegmentLabeler& labeler, std::span<const float> poses,
+                  std::span<const BodyState> states, std::span<const float> task_reward,
+                  const TaskRewardParams& params, uint64_t run_seed, uint32_t actor_id,
+                  uint64_t episode_id, int segment_steps, EpisodeLabels& out);
+
 class SegmentLabeler {
  public:
   // `max_batch`: windows per prior call.
@@ -48,10 +66,6 @@ class SegmentLabeler {
   // Labels every request (batched across segments). Throws std::invalid_argument when a request's
   // sizes are inconsistent (callers validate samples first).
   void Label(std::span<const SegmentRequest> requests, std::vector<SegmentLabels>& out);
-
-  // Scores every state of a sequence (rows of msg::kRobotPoseDim, or already mapped states).
-  std::vector<FrameScore> ScoreStates(const std::vector<BodyState>& states, uint64_t seed);
-  std::vector<FrameScore> ScorePoses(std::span<const float> pose_rows, uint64_t seed);
 
   const Skeleton& skeleton() const { return prior_.skeleton(); }
   MotionPrior& prior() { return prior_; }

@@ -137,6 +137,11 @@ struct Service {
           common::MetricsRegistry& r);
 
   void WorkerLoop(int w);
+  void LabelAndPublish(SegmentLabeler& labeler, std::vector<msg::TrajectorySegment>& batch,
+                       std::vector<SegmentRequest>& requests, std::vector<SegmentLabels>& labels,
+                       std::vector<TaskRewardParams>& params);
+  void LabelBatch(SegmentLabeler& labeler, const std::vector<SegmentRequest>& requests,
+                  std::vector<SegmentLabels>& labels);
   void Publish(msg::LabelledSegment& out);
   void TakeLoop();
   void Collect();
@@ -154,6 +159,8 @@ struct Service {
   common::Counter& other_shard;
   common::Counter& labelled_blocked;
   common::Counter& segments_dropped;
+  common::Counter& label_errors;
+  common::Counter& worker_errors;
   common::Gauge& queue_depth;
   common::Gauge& label_ms;
   common::Gauge& stab_share;
@@ -184,6 +191,10 @@ Service::Service(const RewardProcessConfig& config, std::shared_ptr<transport::P
           r, "labelled_blocked", "labelled writes retried after back-pressure from the learner")),
       segments_dropped(status::StatusCounter(
           r, "segments_dropped", "labelled segments given up at shutdown (flush timeout)")),
+      label_errors(status::StatusCounter(
+          r, "label_errors", "segments that could not be labelled, answered with R_S = 0")),
+      worker_errors(status::StatusCounter(
+          r, "worker_errors", "batches a labelling worker failed on outside labelling")),
       queue_depth(status::StatusGauge(r, names::kQueueDepth, "segments waiting for a worker")),
       label_ms(status::StatusGauge(r, names::kLabelMsPerSegment,
                                    "labelling time per segment of the newest batch (ms)")),
@@ -230,6 +241,39 @@ void Service::Publish(msg::LabelledSegment& out) {
   segments_labelled.Add();
 }
 
+// Labels `requests` into `labels`; when the batch fails, each segment alone, and a segment that
+// fails alone is answered with R_S = 0 (R = R_T), counted and logged once: an error while labelling
+// never loses a segment and never ends the service.
+void Service::LabelBatch(SegmentLabeler& labeler, const std::vector<SegmentRequest>& requests,
+                         std::vector<SegmentLabels>& labels) {
+  try {
+    labeler.Label(requests, labels);
+    return;
+  } catch (const std::exception& e) {
+    common::WarnOnce("reward.label_batch", std::string("labelling a batch failed (") + e.what() +
+                                               "); labelling its segments one by one");
+  }
+  labels.assign(requests.size(), {});
+  std::vector<SegmentLabels> one;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    try {
+      labeler.Label({&requests[i], 1}, one);
+      labels[i] = std::move(one[0]);
+    } catch (const std::exception& e) {
+      label_errors.Add();
+      common::WarnOnce("reward.label_error",
+                       std::string("a segment could not be labelled (") + e.what() +
+                           "); it is answered with R_S = 0 and counted as label_errors");
+      const auto& r = requests[i];
+      auto& l = labels[i];
+      l.stab_reward.assign(static_cast<size_t>(r.n_steps), 0.0f);
+      l.f_s.assign(static_cast<size_t>(r.n_steps), 0.0f);
+      l.similar_joints.assign(static_cast<size_t>(r.n_steps), 0);
+      l.reward.assign(r.task_reward.begin(), r.task_reward.end());
+    }
+  }
+}
+
 void Service::WorkerLoop(int w) {
   SegmentLabeler labeler(*priors[static_cast<size_t>(w)], c.equations);
   std::vector<msg::TrajectorySegment> batch;
@@ -237,31 +281,49 @@ void Service::WorkerLoop(int w) {
   std::vector<SegmentLabels> labels;
   std::vector<TaskRewardParams> params;
   while (queues[static_cast<size_t>(w)]->Pop(batch)) {
-    const auto t0 = Clock::now();
-    requests.clear();
-    params.resize(batch.size());
-    for (size_t i = 0; i < batch.size(); ++i) {
-      const auto& s = batch[i];
-      LookupTask(c.equations, s.header().task_id().to_string(), params[i]);
-      requests.push_back({std::span<const float>(s.pose()), std::span<const float>(s.task_reward()),
-                          static_cast<int>(s.n_steps()), params[i],
-                          SegmentSeed(cfg.run.seed, s.actor_id(), s.header().episode_id(),
-                                      s.header().segment_index())});
+    try {
+      LabelAndPublish(labeler, batch, requests, labels, params);
+    } catch (const std::exception& e) {
+      // Not a labelling error (LabelBatch answers those): the batch's remaining segments stay in
+      // the actors' history; the worker goes on with the next batch.
+      worker_errors.Add();
+      common::WarnOnce("reward.worker", std::string("a labelling worker failed on a batch (") +
+                                            e.what() + "); counted as worker_errors");
     }
-    labeler.Label(requests, labels);
-    label_ms.Set(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() /
-                 static_cast<double>(batch.size()));
-    for (size_t i = 0; i < batch.size(); ++i) {
-      int64_t rewarded = 0;
-      for (float r : labels[i].stab_reward) rewarded += r > 0 ? 1 : 0;
-      rewarded_frames += rewarded;
-      frames += static_cast<int64_t>(labels[i].stab_reward.size());
-      auto out = MakeLabelled(batch[i], labels[i], params[i], version);
-      Publish(out);
-    }
-    if (c.max_segments > 0 && static_cast<int64_t>(segments_labelled.Value()) >= c.max_segments) {
-      enough = true;
-    }
+  }
+}
+
+void Service::LabelAndPublish(SegmentLabeler& labeler, std::vector<msg::TrajectorySegment>& batch,
+                              std::vector<SegmentRequest>& requests,
+                              std::vector<SegmentLabels>& labels,
+                              std::vector<TaskRewardParams>& params) {
+  const auto t0 = Clock::now();
+  requests.clear();
+  params.resize(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i) {
+    const auto& s = batch[i];
+    LookupTask(c.equations, s.header().task_id().to_string(), params[i]);
+    SegmentRequest& r = requests.emplace_back();
+    r.pose = s.pose();
+    r.task_reward = s.task_reward();
+    r.n_steps = static_cast<int>(s.n_steps());
+    r.params = params[i];
+    r.seed = SegmentSeed(cfg.run.seed, s.actor_id(), s.header().episode_id(),
+                         s.header().segment_index());
+  }
+  LabelBatch(labeler, requests, labels);
+  label_ms.Set(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() /
+               static_cast<double>(batch.size()));
+  for (size_t i = 0; i < batch.size(); ++i) {
+    int64_t rewarded = 0;
+    for (float r : labels[i].stab_reward) rewarded += r > 0 ? 1 : 0;
+    rewarded_frames += rewarded;
+    frames += static_cast<int64_t>(labels[i].stab_reward.size());
+    auto out = MakeLabelled(batch[i], labels[i], params[i], version);
+    Publish(out);
+  }
+  if (c.max_segments > 0 && static_cast<int64_t>(segments_labelled.Value()) >= c.max_segments) {
+    enough = true;
   }
 }
 

@@ -16,6 +16,7 @@ flam_test(actors_tests
     sim/manipulation_tasks_test.cc
     sim/mujoco_util_test.cc
     sim/registry_test.cc
+    sim/scripted_motion_test.cc
     sim/tolerance_test.cc
     tools/collision_fit_test.cc
   DEPS flam_sim flam_sim_tools

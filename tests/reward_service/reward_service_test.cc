@@ -1,8 +1,10 @@
 #include "reward_service/service/reward_service.h"
 
 #include <gtest/gtest.h>
+#include <torch/script.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "common/shutdown.h"
@@ -97,6 +99,72 @@ TEST(RewardService, LabelsItsShardRejectsUnknownTasksAndPublishesLabelledSegment
     }
   }
   EXPECT_EQ(unknown_rejected, 1.0);
+}
+
+// A labelling error (here an external denoiser that fails on one segment's windows) is counted
+// and answered with R_S = 0; the other segments of the batch are labelled and the service runs on.
+TEST(RewardService, ASegmentThatCannotBeLabelledIsAnsweredAndTheServiceRunsOn) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto model = dir / "flam_service_tiny2.flamprior";
+  WriteModelFile(model, testing::TinyPrior());
+  torch::jit::Module poisoned("FailsOnFarPoses");
+  poisoned.define(R"(
+def forward(self, x_t: Tensor, t: Tensor, cond: Tensor) -> Tensor:
+    assert bool(cond.abs().max() <= 1000.0), "poisoned window"
+    return cond
+)");
+  poisoned.save((dir / "flam_poisoned.pt").string());
+  RewardProcessConfig c;
+  c.transport.domain = 96;
+  c.transport.run = "reward_service_errors_" + std::to_string(getpid());
+  c.reward.prior.model_file = model.string();
+  c.reward.prior.torchscript = (dir / "flam_poisoned.pt").string();
+  c.reward.batch_segments = 8;
+  c.reward.take_timeout_ms = 500;  // the three segments go into one batch
+  c.reward.status_period_ms = 100;
+  int rc = -1;
+  std::thread service([&] { rc = RunRewardService(c); });
+  auto p = transport::Participant::Create(c.transport);
+  transport::Writer<msg::TrajectorySegment> writer(p);
+  transport::Reader<msg::LabelledSegment> labelled(p);
+  transport::Reader<msg::ProcessStatus> status(p);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(20)));
+  auto far = Segment(1, "h1-walk-v0", 20);
+  far.pose()[5 * msg::kRobotPoseDim + msg::kPoseBasePos] = 5000.0f;  // finite, 5 km away
+  for (auto s : {Segment(0, "h1-walk-v0", 20), far, Segment(2, "h1-walk-v0", 20)}) {
+    ASSERT_TRUE(writer.Write(s));
+  }
+  std::vector<msg::LabelledSegment> got;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (got.size() < 3 && std::chrono::steady_clock::now() < deadline) {
+    labelled.Take(got, std::chrono::milliseconds(200));
+  }
+  // The service runs on: its status reports the error while it keeps publishing.
+  double errors = -1;
+  const auto status_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (errors < 1 && std::chrono::steady_clock::now() < status_deadline) {
+    std::vector<msg::ProcessStatus> statuses;
+    status.Take(statuses, std::chrono::milliseconds(200));
+    for (const auto& s : statuses) {
+      for (const auto& m : s.metrics()) {
+        if (m.name().to_string() == "label_errors") errors = std::max(errors, m.value());
+      }
+    }
+  }
+  common::RequestShutdown();
+  service.join();
+  common::ResetShutdownForTesting();
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(errors, 1.0);
+  ASSERT_EQ(got.size(), 3u);
+  for (const auto& l : got) {
+    for (size_t t = 0; t < l.n_steps(); ++t) {
+      if (l.actor_id() == 1) {
+        EXPECT_EQ(l.stab_reward()[t], 0.0f);
+        EXPECT_EQ(l.reward()[t], 0.25f);  // R = R_T
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 // mean R_S per step of the training episodes, measured for both methods).
 //   flam-bench-learning --config bench/learning/cpu.yaml --tasks h1-stand-v0,h1-walk-v0
 //                       --seeds 1,2,3 --out bench-results/learning-cpu --jobs 2
+// --reference TASK=LABEL=FILE[#SELECTOR] (repeatable) draws a published curve on TASK's panel
+// (learning_curves.h ReadReference: TD-MPC2's results CSV, FLAM's summary CSV, Humanoid-Bench's
+// JSON logs), up to the steps the runs reached, and lists it in the summary.
 // Interrupted (SIGINT/SIGTERM), it stops its runs (they checkpoint), summarises what is finished
 // and exits 0; started again, it skips finished runs and resumes the others.
 #include <fcntl.h>
@@ -174,7 +177,11 @@ int main(int argc, char** argv) {
   int jobs = 2;
   int64_t eval_freq = 2000;
   bool analyze_only = false;
+  std::vector<std::string> references;
   app.add_option("--tasks", tasks_text, "comma list of task ids");
+  app.add_option("--reference", references,
+                 "TASK=LABEL=FILE[#SELECTOR]: a published curve drawn on TASK's panel "
+                 "(repeatable)");
   app.add_option("--seeds", seeds_text, "comma list of run seeds (the same for both methods)");
   app.add_option("--methods", methods_text, "comma list of flam, tdmpc2");
   app.add_option("--out", out, "output directory (runs, summary.json, learning.png)");
@@ -207,6 +214,23 @@ int main(int argc, char** argv) {
     }
     if (tasks.empty() || seeds.empty() || methods.empty()) {
       throw common::ConfigError("--tasks, --seeds and --methods must each name at least one");
+    }
+    struct Reference {
+      std::string label;
+      bench::ReferenceBand band;
+    };
+    std::map<std::string, std::vector<Reference>> refs;  // by task
+    for (const auto& r : references) {
+      const size_t a = r.find('='), b = a == std::string::npos ? a : r.find('=', a + 1);
+      if (b == std::string::npos) {
+        throw common::ConfigError("--reference '" + r + "': expected TASK=LABEL=FILE[#SELECTOR]");
+      }
+      const std::string file = r.substr(b + 1);
+      const size_t hash = file.find('#');
+      refs[r.substr(0, a)].push_back(
+          {r.substr(a + 1, b - a - 1),
+           bench::ReadReference(file.substr(0, hash),
+                                hash == std::string::npos ? "" : file.substr(hash + 1))});
     }
     std::map<std::string, double> success_bar;
     for (const auto& t : tasks) success_bar[t] = sim::MakeEnv(t, {})->spec().success_bar;
@@ -330,6 +354,17 @@ int main(int argc, char** argv) {
         top.series.push_back({.label = label, .x = band.step, .y = band.mean});
         top.bands.push_back({.label = label, .x = band.step, .lo = band.min, .hi = band.max});
         bottom.series.push_back({.label = label, .x = rs_x, .y = rs_y});
+      }
+      double max_step = 0;
+      for (const auto& sr : top.series) {
+        for (double x : sr.x) max_step = std::max(max_step, x);
+      }
+      for (const auto& ref : refs[task]) {
+        const bench::ReferenceBand b = ref.band.Until(max_step);
+        top.series.push_back({.label = ref.label, .x = b.step, .y = b.mean});
+        top.bands.push_back({.label = ref.label, .x = b.step, .lo = b.min, .hi = b.max});
+        tj["references"][ref.label] = {
+            {"seeds", b.seeds}, {"step", b.step}, {"mean", b.mean}, {"min", b.min}, {"max", b.max}};
       }
       if (tj["methods"].contains("flam") && tj["methods"].contains("tdmpc2")) {
         const auto& f = tj["methods"]["flam"];

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/csv.h"
@@ -136,6 +140,122 @@ std::optional<double> StepsToReach(const Curve& c, double threshold) {
     if (c.value[i] >= threshold) return c.step[i];
   }
   return std::nullopt;
+}
+
+namespace {
+
+ReferenceBand BandOf(const std::vector<Curve>& curves) {
+  const SeedBand b = Aggregate(curves);
+  return {b.step, b.mean, b.min, b.max, b.seeds};
+}
+
+std::vector<std::string> SplitCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) {
+    if (!c.empty() && c.back() == '\r') c.pop_back();
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+}  // namespace
+
+ReferenceBand ReferenceBand::Until(double max_step) const {
+  ReferenceBand out;
+  out.seeds = seeds;
+  for (size_t i = 0; i < step.size(); ++i) {
+    out.step.push_back(step[i]);
+    out.mean.push_back(mean[i]);
+    out.min.push_back(min[i]);
+    out.max.push_back(max[i]);
+    if (step[i] > max_step) break;
+  }
+  return out;
+}
+
+ReferenceBand ReadReference(const std::filesystem::path& path, const std::string& selector) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the reference curve");
+  const std::string task = selector.substr(0, selector.find('/'));
+  const std::string method =
+      selector.find('/') == std::string::npos ? "" : selector.substr(selector.find('/') + 1);
+  if (path.extension() == ".json") {
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path.string() + ": not JSON (" + e.what() + ")");
+    }
+    if (!j.contains(task) || !j[task].contains(method)) {
+      throw std::runtime_error(path.string() + ": no curve '" + selector +
+                               "' (a Humanoid-Bench log needs task/method)");
+    }
+    std::vector<Curve> curves;
+    for (const auto& [seed, run] : j[task][method].items()) {
+      Curve c;
+      for (size_t i = 0; i < run.at("million_steps").size(); ++i) {
+        c.step.push_back(run["million_steps"][i].get<double>() * 1e6);
+        c.value.push_back(run.at("return")[i].get<double>());
+      }
+      // Logged steps of a seed are not always exact multiples: put them on a 10k grid.
+      curves.push_back(SnapToGrid(c, 10000));
+    }
+    return BandOf(curves);
+  }
+  std::string line;
+  std::getline(in, line);
+  const auto header = SplitCells(line);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (!line.empty()) rows.push_back(SplitCells(line));
+  }
+  auto number = [&](const std::vector<std::string>& row, int c) {
+    try {
+      return std::stod(row.at(static_cast<size_t>(c)));
+    } catch (const std::exception&) {
+      throw std::runtime_error(path.string() + ": a row has no number in column " +
+                               header[static_cast<size_t>(c)]);
+    }
+  };
+  if (col("step") >= 0 && col("reward") >= 0 && col("seed") >= 0) {
+    std::map<std::string, Curve> by_seed;
+    for (const auto& row : rows) {
+      Curve& c = by_seed[row.at(static_cast<size_t>(col("seed")))];
+      c.step.push_back(number(row, col("step")));
+      c.value.push_back(number(row, col("reward")));
+    }
+    std::vector<Curve> curves;
+    curves.reserve(by_seed.size());
+    for (auto& [seed, c] : by_seed) curves.push_back(std::move(c));
+    if (curves.empty()) throw std::runtime_error(path.string() + ": no rows");
+    return BandOf(curves);
+  }
+  for (const char* c : {"task", "method", "step", "mean", "min", "max"}) {
+    if (col(c) < 0) {
+      throw std::runtime_error(path.string() + ": no column '" + c +
+                               "' (expected step,reward,seed or task,method,step,mean,min,max)");
+    }
+  }
+  ReferenceBand out;
+  for (const auto& row : rows) {
+    if (row.at(static_cast<size_t>(col("task"))) != task ||
+        row.at(static_cast<size_t>(col("method"))) != method) {
+      continue;
+    }
+    out.step.push_back(number(row, col("step")));
+    out.mean.push_back(number(row, col("mean")));
+    out.min.push_back(number(row, col("min")));
+    out.max.push_back(number(row, col("max")));
+  }
+  if (out.step.empty())
+    throw std::runtime_error(path.string() + ": no rows for '" + selector + "'");
+  out.seeds = col("n_seeds") >= 0 ? static_cast<int>(number(rows[0], col("n_seeds"))) : 0;
+  return out;
 }
 
 }  // namespace flam::bench

@@ -57,4 +57,22 @@ double NormalisedArea(const Curve& curve);
 // The first evaluated step at which the curve reaches `threshold`, if any.
 std::optional<double> StepsToReach(const Curve& curve, double threshold);
 
+// A published learning curve to draw beside ours: its seeds' mean with the min-max band.
+struct ReferenceBand {
+  std::vector<double> step, mean, min, max;
+  int seeds = 0;
+  // The part at steps <= `max_step`, keeping the first point beyond it so that a sparse curve
+  // still shows where it goes.
+  ReferenceBand Until(double max_step) const;
+};
+
+// Reads a published curve. Formats, told apart by the file:
+//  - TD-MPC2's results CSV (columns step, reward, seed): one curve per seed; `selector` unused;
+//  - a summary CSV with columns task, method, step, mean, min, max (e.g. FLAM's published curves):
+//    `selector` "Task/Method" picks the rows;
+//  - Humanoid-Bench's JSON logs ({task: {method: {seed_k: {million_steps, return}}}}): `selector`
+//    "task/method".
+// Throws std::runtime_error naming the file and what is missing.
+ReferenceBand ReadReference(const std::filesystem::path& path, const std::string& selector);
+
 }  // namespace flam::bench

@@ -144,6 +144,9 @@ void Trainer::Resume() {
   step_ = counter("step");
   episode_ = counter("episode");
   eval_round_ = counter("eval_round");
+  // Checkpoints written before updates could wait have no such counter: nothing was owed.
+  const auto pending = ex.counters.find("pending_updates");
+  pending_updates_ = pending == ex.counters.end() ? 0 : pending->second;
   if (counter("obs_dim") != env_.obs_dim() || counter("action_dim") != env_.action_dim()) {
     throw std::runtime_error("checkpoint '" + ckpt.string() + "' was written for another env");
   }
@@ -170,6 +173,7 @@ void Trainer::Checkpoint() {
   ex.counters = {{"step", step_},
                  {"episode", episode_},
                  {"eval_round", eval_round_},
+                 {"pending_updates", pending_updates_},
                  {"obs_dim", env_.obs_dim()},
                  {"action_dim", env_.action_dim()},
                  {"elapsed_ms", static_cast<int64_t>(logs_->Elapsed() * 1000)}};
@@ -329,16 +333,22 @@ TrainResult Trainer::Run() {
     done = r.terminated || r.truncated || t >= t_max;
 
     if (step_ >= seed_steps_) {
+      // The seed burst (seed_steps updates at step seed_steps), then one update per step. Updates
+      // that find no complete episode in the buffer yet are owed, not dropped: they run as soon as
+      // one is there (a seed phase shorter than an episode).
       const int64_t n = step_ == seed_steps_ ? seed_steps_ : 1;
       if (n > 1) spdlog::info("pretraining on seed data: {} updates", n);
-      for (int64_t i = 0; i < n && !common::ShutdownRequested(); ++i) {
+      pending_updates_ += n;
+      while (pending_updates_ > 0 && !common::ShutdownRequested()) {
         const UpdateStats s = agent_->Update(*buffer_);
-        if (s.status == UpdateStatus::kApplied) last_stats_ = s;
         if (s.status == UpdateStatus::kNoData) {
           common::WarnOnce("trainer.nodata",
-                           "no complete episode with horizon+1 entries in the buffer yet; "
-                           "updates wait (raise seed_steps?)");
+                           "no complete episode with horizon+1 entries in the buffer yet; the "
+                           "updates wait for the first one (counted as updates_waiting)");
+          break;
         }
+        if (s.status == UpdateStatus::kApplied) last_stats_ = s;
+        --pending_updates_;
         if (n > 1) LogProgress(false);
       }
     }
@@ -359,6 +369,11 @@ TrainResult Trainer::Run() {
   }
   Checkpoint();
   result_.updates = agent_->num_updates();
+  result_.updates_waiting = pending_updates_;
+  if (pending_updates_ > 0) {
+    spdlog::warn("{} updates were still waiting for a complete episode when the run ended",
+                 pending_updates_);
+  }
   return result_;
 }
 

@@ -78,7 +78,8 @@ struct TrainResult {
   int64_t env_steps = 0;
   int64_t episodes = 0;
   int64_t updates = 0;
-  bool interrupted = false;  // stopped by a shutdown request
+  int64_t updates_waiting = 0;  // owed updates that never found a complete episode
+  bool interrupted = false;     // stopped by a shutdown request
   std::vector<EvalRecord> evals;
 };
 
@@ -123,6 +124,7 @@ class Trainer {
   Env& env_;
   std::filesystem::path work_dir_;
   int64_t seed_steps_ = 0;
+  int64_t pending_updates_ = 0;  // updates owed while the buffer had no complete episode
   std::unique_ptr<Agent> agent_;
   std::unique_ptr<ReplayBuffer> buffer_;
   std::mt19937_64 action_rng_;

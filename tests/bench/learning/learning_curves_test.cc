@@ -83,5 +83,44 @@ TEST(LearningCurves, PerStepMeanDividesByTheEpisodeLengthsInTheInterval) {
   EXPECT_TRUE(std::isnan(PerStepMean(p, "stab_return", 1000, 2000)));
 }
 
+TEST(LearningCurves, PublishedCurvesReadInEachFormat) {
+  // TD-MPC2's results CSV: one curve per seed.
+  const auto tdmpc2 = ReadReference(
+      TempFile("tdmpc2.csv", "step,reward,seed\n0,2,1\n100000,800,1\n0,4,2\n100000,860,2\n"), "");
+  ASSERT_EQ(tdmpc2.step, (std::vector<double>{0, 100000}));
+  EXPECT_EQ(tdmpc2.seeds, 2);
+  EXPECT_DOUBLE_EQ(tdmpc2.mean[1], 830);
+  EXPECT_DOUBLE_EQ(tdmpc2.min[1], 800);
+  // A summary CSV, by task/method.
+  const auto flam = ReadReference(TempFile("flam.csv",
+                                           "task,method,step,mean,min,max,n_seeds\n"
+                                           "Walk,FLAM,100000,11,6.6,19.5,3\n"
+                                           "Walk,FLAM,250000,78,13,122,3\n"
+                                           "Stand,FLAM,100000,63,47,92,3\n"),
+                                  "Walk/FLAM");
+  ASSERT_EQ(flam.step.size(), 2u);
+  EXPECT_DOUBLE_EQ(flam.max[1], 122);
+  EXPECT_EQ(flam.seeds, 3);
+  // Humanoid-Bench's JSON logs, in millions of steps.
+  const auto hb = ReadReference(
+      TempFile("hb.json",
+               R"({"walk": {"TD-MPC2": {"seed_0": {"million_steps": [0, 0.01], "return": [4, 6]},)"
+               R"( "seed_1": {"million_steps": [0, 0.01], "return": [2, 8]}}}})"),
+      "walk/TD-MPC2");
+  ASSERT_EQ(hb.step, (std::vector<double>{0, 10000}));
+  EXPECT_DOUBLE_EQ(hb.mean[1], 7);
+  // The part within the runs' steps keeps the first point beyond them.
+  EXPECT_EQ(flam.Until(120000).step.size(), 2u);
+  EXPECT_EQ(flam.Until(90000).step.size(), 1u);
+  // Errors name the file and the selector.
+  try {
+    ReadReference(TempFile("flam2.csv", "task,method,step,mean,min,max\n"), "Run/FLAM");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("Run/FLAM"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ReadReference(TempFile("bad.csv", "a,b\n1,2\n"), ""), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace flam::bench

@@ -101,6 +101,22 @@ TEST(TrainerTest, RunsTheReferenceLoopOfSeedStepsBurstAndOneUpdatePerStep) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(TrainerTest, ASeedPhaseShorterThanAnEpisodeOwesItsBurstInsteadOfDroppingIt) {
+  // seed_steps 10 < the 20-step episode: at step 10 the buffer has no complete episode, so the
+  // burst of 10 updates waits for the first episode end (step 19) and runs then, in full.
+  spdlog::set_level(spdlog::level::warn);
+  const auto dir = TempDir("flam_trainer_short_seed");
+  PointMass env;
+  TrainLocalConfig c = TinyConfig(dir, 60);
+  c.seed_steps = 10;
+  Trainer trainer(c, env);
+  const TrainResult r = trainer.Run();
+  EXPECT_EQ(r.env_steps, 61);
+  EXPECT_EQ(r.updates, 10 + 50);  // burst + one per step 11..60, nothing dropped
+  EXPECT_EQ(r.updates_waiting, 0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainerTest, AResumedRunContinuesExactlyLikeAnUninterruptedOne) {
   spdlog::set_level(spdlog::level::warn);
   const auto straight_dir = TempDir("flam_trainer_straight");

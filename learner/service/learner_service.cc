@@ -200,6 +200,16 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
   buffer = std::make_unique<ReplayBuffer>(dims.obs_dim, dims.action_dim,
                                           std::max<int64_t>(s.buffer_size, s.agent.horizon + 1),
                                           s.agent.horizon);
+  if (!s.resume) {
+    if (const auto newest = checkpoints.Newest()) {
+      // Starting over would truncate log.csv and, within two checkpoint periods, prune the
+      // checkpoints of the run that is there.
+      throw std::runtime_error("run dir " + run_dir.string() + " holds a checkpoint (" +
+                               newest->filename().string() +
+                               "): --resume continues that run; a fresh run needs another "
+                               "--run-dir (deploy/flam up --fresh keeps the old one aside)");
+    }
+  }
   if (s.resume) Resume();
   log = std::make_unique<RunLog>(run_dir, s.resume);
   spdlog::info(

@@ -1,6 +1,8 @@
 // deploy/flam's bookkeeping with stand-in executables (shell scripts that record their arguments
 // and wait; no DDS): `scale` after `up --actor-id-base K` numbers actors from K, an empty --set
-// list passes no --set, and a stopped actor's id is reused by the next `scale`.
+// list passes no --set, and a stopped actor's id is reused by the next `scale`; and how it
+// protects a run: bad run names, flags and configs start nothing, a process that dies at once fails
+// `up` without changing the run's saved settings, a run with checkpoints resumes unless --fresh.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -29,10 +31,15 @@ class LauncherTest : public ::testing::Test {
     fs::create_directories(tmp_.path() / "bin");
     for (const std::string exe : {"flam-actor", "flam-learner", "flam-reward"}) {
       const fs::path stub = tmp_.path() / "bin" / exe;
-      // Records its arguments (one per line; renamed into place when complete) and waits until
-      // SIGTERM ends the sleep.
-      std::ofstream(stub) << "#!/bin/sh\nfor a in \"$@\"; do echo \"$a\"; done > \"$0.$$.tmp\"\n"
-                             "mv \"$0.$$.tmp\" \"$0.$$.args\"\nexec sleep 600\n";
+      // --print-config: accepts (or, when $0.reject exists, rejects) the configuration and exits.
+      // Otherwise records its arguments (one per line; renamed into place when complete) and
+      // waits until SIGTERM ends the sleep, or exits at once when $0.die exists.
+      std::ofstream(stub)
+          << "#!/bin/sh\nfor a in \"$@\"; do\n  if [ \"$a\" = --print-config ]; then\n"
+             "    if [ -e \"$0.reject\" ]; then echo \"[error] error: config key 'x': bad\" >&2; "
+             "exit 1; fi\n    exit 0\n  fi\ndone\n"
+             "for a in \"$@\"; do echo \"$a\"; done > \"$0.$$.tmp\"\n"
+             "mv \"$0.$$.tmp\" \"$0.$$.args\"\n[ -e \"$0.die\" ] && exit 3\nexec sleep 600\n";
       fs::permissions(stub, fs::perms::owner_all);
     }
   }
@@ -165,6 +172,75 @@ TEST_F(LauncherTest, UpAgainRestartsARoleWithTheRunsSettings) {
     ++count;
   }
   EXPECT_EQ(count, 2u) << "the first and the restarted reward-1:\n" << args;
+}
+
+TEST_F(LauncherTest, BadRunNamesFlagsAndConfigsStartNothing) {
+  const fs::path runs = tmp_.path() / "runs";
+  for (const std::string name : {"..", ".", "../elsewhere", ".hidden", "a/b"}) {
+    const CommandResult r = RunCommand(
+        {"/usr/bin/env", "FLAM_BIN=" + (tmp_.path() / "bin").string(), "FLAM_RUNS=" + runs.string(),
+         (SourceDir() / "deploy" / "flam").string(), "up", "--run", name},
+        60s);
+    EXPECT_NE(r.exit_code, 0) << name;
+    EXPECT_THAT(r.output, HasSubstr("run name")) << name;
+  }
+  EXPECT_FALSE(fs::exists(tmp_.path() / "launch.env"));
+  EXPECT_FALSE(fs::exists(runs));
+  const CommandResult no_value = Flam("up", {"--roles"});
+  EXPECT_NE(no_value.exit_code, 0);
+  EXPECT_THAT(no_value.output, HasSubstr("option --roles needs a value"));
+  const CommandResult missing = Flam("up", {"--config", "/nonexistent/run.yaml"});
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.output, HasSubstr("config file '/nonexistent/run.yaml' not found"));
+  EXPECT_THAT(missing.output, Not(HasSubstr("started")));
+  // A process that rejects the configuration: nothing starts at all.
+  std::ofstream(tmp_.path() / "bin" / "flam-reward.reject");
+  const CommandResult rejected = Flam("up");
+  EXPECT_NE(rejected.exit_code, 0);
+  EXPECT_THAT(rejected.output, HasSubstr("flam-reward rejects the configuration, nothing started"));
+  EXPECT_THAT(rejected.output, HasSubstr("config key 'x'"));
+  EXPECT_TRUE(PidFiles().empty());
+  EXPECT_TRUE(ArgFiles("flam-learner").empty());
+}
+
+TEST_F(LauncherTest, AProcessThatDiesAtOnceFailsUpAndKeepsTheRunsSettings) {
+  const CommandResult up = Flam("up", {"--roles", "reward", "--set", "reward.workers=1"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  const fs::path env = tmp_.path() / "runs" / "launcher" / "launch.env";
+  std::stringstream before;
+  before << std::ifstream(env).rdbuf();
+  std::ofstream(tmp_.path() / "bin" / "flam-actor.die");
+  const CommandResult bad = Flam("up", {"--roles", "actors", "--actors", "2", "--set", "a=1"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.output, HasSubstr("exited right after it started"));
+  EXPECT_THAT(PidFiles(), ElementsAre("reward-0")) << "the actors it started are gone";
+  std::stringstream after;
+  after << std::ifstream(env).rdbuf();
+  EXPECT_EQ(after.str(), before.str()) << "a failed up leaves launch.env as it was";
+  EXPECT_FALSE(fs::exists(env.string() + ".new"));
+}
+
+TEST_F(LauncherTest, ARunWithCheckpointsResumesUnlessFresh) {
+  const fs::path learner = tmp_.path() / "runs" / "launcher" / "learner";
+  fs::create_directories(learner / "checkpoints" / "checkpoint-000003");
+  const CommandResult up = Flam("up", {"--roles", "learner"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  EXPECT_THAT(up.output, HasSubstr("resumes from the newest"));
+  EXPECT_THAT(Args("flam-learner", 1), HasSubstr("--resume\n"));
+  ASSERT_EQ(Flam("down", {"--timeout", "10"}).exit_code, 0);
+  const CommandResult fresh = Flam("up", {"--roles", "learner", "--fresh"});
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.output;
+  EXPECT_THAT(fresh.output, HasSubstr("--fresh: the learner starts from scratch"));
+  const auto all = Args("flam-learner", 2);
+  EXPECT_EQ(all.find("--resume"), all.rfind("--resume")) << "only the first start resumed";
+  // The old state is kept aside, not deleted.
+  bool kept = false;
+  for (const auto& e : fs::directory_iterator(learner.parent_path())) {
+    kept |= e.path().filename().string().starts_with("learner.before-") &&
+            fs::exists(e.path() / "checkpoints" / "checkpoint-000003");
+  }
+  EXPECT_TRUE(kept);
+  EXPECT_NE(Flam("up", {"--resume", "--fresh"}).exit_code, 0);
 }
 
 }  // namespace

@@ -221,6 +221,18 @@ TEST_F(LearnerServiceTest, ResumeContinuesUpdatesWeightsVersionReplayAndDeduplic
   ASSERT_GT(first.weights_version, 1u);
 
   config_.learner.steps = 160;
+  {
+    // Without --resume the run's checkpoints are refused, not overwritten.
+    common::MetricsRegistry fresh_registry;
+    try {
+      LearnerService fresh(config_, transport::Participant::Create(config_.transport),
+                           fresh_registry);
+      ADD_FAILURE() << "a fresh learner started over a run's checkpoints";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("holds a checkpoint"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(common::ReadCsv(run_dir_ / "log.csv").rows.size(), 2u) << "log.csv untouched";
+  }
   config_.learner.resume = true;
   common::MetricsRegistry registry;
   transport::Reader<msg::PolicyWeights> weights(peer_);

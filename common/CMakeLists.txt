@@ -5,6 +5,7 @@ flam_library(flam_common
     cli.cc
     config.cc
     csv.cc
+    checksum.cc
     segment_file.cc
     data_path.cc
     font.cc

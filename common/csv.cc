@@ -1,7 +1,9 @@
 #include "common/csv.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -60,7 +62,7 @@ std::string HeaderLine(const std::vector<std::string>& columns) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns,
                      bool append)
-    : columns_(std::move(columns)) {
+    : path_(path), columns_(std::move(columns)) {
   bool write_header = true;
   if (append && std::filesystem::exists(path) && std::filesystem::file_size(path) > 0) {
     std::ifstream in(path);
@@ -76,7 +78,7 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string>
   if (!file_) throw std::runtime_error("cannot open CSV file '" + path.string() + "' for writing");
   if (write_header) {
     std::fprintf(file_, "%s\n", HeaderLine(columns_).c_str());
-    std::fflush(file_);
+    Flush();
   }
 }
 
@@ -95,7 +97,7 @@ void CsvWriter::Row(const std::vector<double>& values) {
     std::fprintf(file_, "%.10g", values[i]);
   }
   std::fputc('\n', file_);
-  std::fflush(file_);
+  Flush();
 }
 
 void CsvWriter::RowText(const std::vector<std::string>& cells) {
@@ -104,7 +106,16 @@ void CsvWriter::RowText(const std::vector<std::string>& cells) {
                                 std::to_string(columns_.size()) + " columns");
   }
   std::fprintf(file_, "%s\n", HeaderLine(cells).c_str());
-  std::fflush(file_);
+  Flush();
+}
+
+void CsvWriter::Flush() {
+  if (std::fflush(file_) != 0 || std::ferror(file_)) {
+    const int err = errno;
+    std::clearerr(file_);
+    throw std::runtime_error("cannot write to CSV file '" + path_.string() +
+                             "': " + std::strerror(err));
+  }
 }
 
 int CsvTable::Column(const std::string& name) const {

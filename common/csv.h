@@ -20,7 +20,8 @@ class CsvWriter {
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   // Writes one row; `values` must have one entry per column. Numbers are written with enough
-  // digits to round-trip.
+  // digits to round-trip. Throws std::runtime_error naming the file when the row cannot be written
+  // (a full disk).
   void Row(const std::vector<double>& values);
   // Writes one row of preformatted cells (quoted when they contain a comma or quote).
   void RowText(const std::vector<std::string>& cells);
@@ -28,6 +29,9 @@ class CsvWriter {
   const std::vector<std::string>& columns() const { return columns_; }
 
  private:
+  void Flush();  // throws when the stream failed
+
+  std::filesystem::path path_;
   std::FILE* file_ = nullptr;
   std::vector<std::string> columns_;
 };

@@ -106,6 +106,8 @@ struct Actor::Impl {
   common::Gauge& weights_wait_ms;
   common::Gauge& queue_depth;
   common::Gauge& weights_version_gauge;
+  common::Gauge& weights_behind_s;
+  common::Gauge& weights_stale;
 
   BoundedQueue<msg::TrajectorySegment> queue;
   transport::Writer<msg::TrajectorySegment> writer;
@@ -114,6 +116,14 @@ struct Actor::Impl {
   std::unique_ptr<PolicySet> policy;  // stepping thread only
   std::unique_ptr<status::StatusPublisher> status;
   int shutdown_callback = -1;
+
+  // Stale weights: the learner's newest published version, from its status (status thread).
+  transport::Reader<msg::ProcessStatus> learner_status;
+  std::vector<msg::ProcessStatus> statuses;
+  uint32_t learner_version = 0;
+  double behind_since_s = -1;  // when the learner was first seen ahead of the applied version
+  bool stale_logged = false;
+  std::atomic<uint32_t> applied_version{0};
 };
 
 Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Participant> p,
@@ -139,8 +149,14 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
           "long it waited for the newest version")),
       queue_depth(status::StatusGauge(r, names::kQueueDepth, "segments waiting for the writer")),
       weights_version_gauge(status::StatusGauge(r, "weights_version", "newest weights applied")),
+      weights_behind_s(status::StatusGauge(
+          r, "weights_behind_s",
+          "seconds since the learner published a version newer than the applied one (0: current)")),
+      weights_stale(status::StatusGauge(r, "weights_stale",
+                                        "1 while weights_behind_s exceeds actor.stale_weights_s")),
       queue(static_cast<size_t>(c.actor.queue_segments)),
-      writer(participant) {
+      writer(participant),
+      learner_status(participant) {
   sim::EnvOptions options;
   options.assets_dir = a.assets_dir;
   for (int i = 0; i < a.envs; ++i) {
@@ -182,6 +198,41 @@ void Actor::Impl::Collect() {
   queue_depth.Set(static_cast<double>(queue.size()));
   weights_wait_ms.Set(static_cast<double>(receiver->first_weights_ms()));
   status::SetRejections(registry, receiver->Rejections());
+  // Weights that stay behind the learner's newest (a lost sample, a stalled reader) are visible.
+  statuses.clear();
+  learner_status.Take(statuses, std::chrono::milliseconds(0));
+  for (const auto& st : statuses) {
+    if (st.role().to_string() == names::kRoleLearner &&
+        st.header().task_id().to_string() == cfg.run.task) {
+      learner_version = std::max(learner_version, st.weights_version());
+    }
+  }
+  const uint32_t applied = applied_version.load();
+  const double now = static_cast<double>(SteadyNs()) * 1e-9;
+  if (learner_version > applied) {
+    if (behind_since_s < 0) behind_since_s = now;
+    const double behind = now - behind_since_s;
+    weights_behind_s.Set(behind);
+    if (behind > a.stale_weights_s) {
+      weights_stale.Set(1);
+      if (!stale_logged) {
+        spdlog::warn(
+            "actor {}: acting with weights version {} {:.0f} s after the learner published "
+            "version {}; newer weights do not arrive (check the learner and the DDS path between "
+            "them)",
+            a.id, applied, behind, learner_version);
+        stale_logged = true;
+      }
+    }
+  } else {
+    if (stale_logged) {
+      spdlog::info("actor {}: weights current again (version {})", a.id, applied);
+    }
+    behind_since_s = -1;
+    stale_logged = false;
+    weights_behind_s.Set(0);
+    weights_stale.Set(0);
+  }
 }
 
 void Actor::Impl::BeginFlush() {
@@ -225,6 +276,7 @@ void Actor::Impl::ApplyWeights(std::unique_ptr<PolicySet> set) {
   policy = std::move(set);
   weights_applied.Add();
   weights_version_gauge.Set(version);
+  applied_version = version;
   status->SetWeightsVersion(version);
   status->SetState(policy->act_randomly ? names::kStateSeeding : names::kStateRunning);
   spdlog::debug("actor {}: applied weights version {}{}", a.id, version,

@@ -28,6 +28,7 @@ struct ActorSettings {
   double flush_timeout_s = 10;   // shutdown: bound on publishing the last segments and acks
   int status_period_ms = 1000;
   int recent_returns = 20;
+  double stale_weights_s = 30;  // behind the learner's newest weights this long: logged, flagged
 
   template <class V>
   void Visit(V& v) {
@@ -65,6 +66,10 @@ struct ActorSettings {
             Range<int>{50, 600'000});
     v.Field("recent_returns", recent_returns, "episode returns kept in the status",
             Range<int>{1, static_cast<int>(msg::kMaxRecentReturns)});
+    v.Field("stale_weights_s", stale_weights_s,
+            "seconds an actor may act with weights older than the newest the learner published "
+            "(its status) before it logs it and flags weights_stale",
+            Range<double>{0.1, 1e9});
   }
 };
 

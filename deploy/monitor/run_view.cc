@@ -95,7 +95,10 @@ nlohmann::json RunView::ToJson(const std::string& run, double now_s) const {
     j["alive"] = Alive(*p, now_s);
     j["age_s"] = now_s - p->last_seen_s;
     j["weights_version"] = p->weights_version;
-    if (p->role == names::kRoleActor) j["staleness"] = Staleness(*p);
+    if (p->role == names::kRoleActor) {
+      j["staleness"] = Staleness(*p);
+      j["weights_stale"] = p->Metric("weights_stale") > 0;
+    }
     j["metrics"] = p->metrics;
     j["recent_returns"] = p->recent_returns;
     j["rejected"] = p->Rejected();
@@ -131,6 +134,8 @@ std::string RunView::RenderTable(const std::string& run, double now_s, int width
       steps = Fixed(p->Metric(std::string(names::kEnvStepsPerS)), 0);
       seg = Fixed(p->Metric(std::string(names::kSegmentsPerS)), 2);
       stale = std::to_string(Staleness(*p));
+      // The actor's own verdict: behind the learner's newest for longer than it allows.
+      if (p->Metric("weights_stale") > 0) stale += "!";
     } else if (p->role == names::kRoleReward) {
       seg = Fixed(p->Metric(std::string(names::kSegmentsPerS)), 2);
       queue = Fixed(p->Metric(std::string(names::kQueueDepth)), 0);
@@ -148,7 +153,8 @@ std::string RunView::RenderTable(const std::string& run, double now_s, int width
                        Pad(std::to_string(p->weights_version), 6, true) + Pad(stale, 6, true) +
                        Pad(queue, 6, true) + Pad(Fixed(rej, 0), 6, true) + "  " + returns;
     if (static_cast<int>(line.size()) > width) line.resize(static_cast<size_t>(std::max(width, 0)));
-    const char* tint = !alive ? dim : (rej > 0 ? red : "");
+    const bool stale_weights = p->role == names::kRoleActor && p->Metric("weights_stale") > 0;
+    const char* tint = !alive ? dim : (rej > 0 || stale_weights ? red : "");
     out += std::string(tint) + line + reset + "\n";
   }
   if (processes_.empty()) out += "(no process has reported yet: check --run, --domain and --dds)\n";

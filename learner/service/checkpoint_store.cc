@@ -1,9 +1,15 @@
 #include "learner/service/checkpoint_store.h"
 
 #include <algorithm>
+#include <cinttypes>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "common/checksum.h"
+#include "common/log.h"
 
 namespace flam::learner {
 namespace {
@@ -21,11 +27,48 @@ int64_t CheckpointNumber(const std::string& name) {
   return std::stoll(digits);
 }
 
+std::string Hex(uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+void RemoveInterrupted(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".tmp") std::filesystem::remove_all(entry.path(), ec);
+  }
+}
+
+// Writes dir/MANIFEST: "<checksum> <size> <name>" per file, then "manifest <checksum of those
+// lines>".
+void WriteManifest(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file()) names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string body;
+  for (const auto& name : names) {
+    uint64_t size = 0;
+    const uint64_t sum = common::Fnv1a64OfFile(dir / name, &size);
+    body += Hex(sum) + " " + std::to_string(size) + " " + name + "\n";
+  }
+  const std::string text =
+      body + "manifest " + Hex(common::Fnv1a64Of(body.data(), body.size())) + "\n";
+  const auto path = dir / kCheckpointManifest;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
 }  // namespace
 
 CheckpointStore::CheckpointStore(const std::filesystem::path& run_dir, int keep)
     : dir_(run_dir / "checkpoints"), keep_(std::max(keep, 1)) {
   std::filesystem::create_directories(dir_);
+  RemoveInterrupted(dir_);
 }
 
 std::vector<std::pair<int64_t, std::filesystem::path>> CheckpointStore::List() const {
@@ -45,6 +88,61 @@ std::optional<std::filesystem::path> CheckpointStore::Newest() const {
   return all.back().second;
 }
 
+std::optional<std::string> CheckpointStore::Verify(const std::filesystem::path& dir) {
+  std::ifstream in(dir / kCheckpointManifest, std::ios::binary);
+  if (!in) return "no MANIFEST";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const size_t last = text.rfind("manifest ");
+  if (last == std::string::npos || (last != 0 && text[last - 1] != '\n')) {
+    return "MANIFEST is incomplete";
+  }
+  const std::string body = text.substr(0, last);
+  std::string stored = text.substr(last + 9);
+  while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
+  if (stored != Hex(common::Fnv1a64Of(body.data(), body.size()))) {
+    return "MANIFEST does not match its own checksum";
+  }
+  std::istringstream lines(body);
+  std::string line;
+  int files = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream f(line);
+    std::string sum, name;
+    uint64_t size = 0;
+    if (!(f >> sum >> size >> name)) return "MANIFEST has a malformed line";
+    const auto path = dir / name;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return name + " is missing";
+    uint64_t actual = 0;
+    std::string actual_sum;
+    try {
+      actual_sum = Hex(common::Fnv1a64OfFile(path, &actual));
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    if (actual != size) {
+      return name + " has " + std::to_string(actual) + " bytes, the manifest says " +
+             std::to_string(size);
+    }
+    if (actual_sum != sum) return name + " does not match its checksum";
+    ++files;
+  }
+  if (files == 0) return "MANIFEST lists no file";
+  return std::nullopt;
+}
+
+std::optional<std::filesystem::path> CheckpointStore::NewestIntact() const {
+  const auto all = List();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    const auto why = Verify(it->second);
+    if (!why) return it->second;
+    spdlog::warn("checkpoint {} is damaged ({}); trying an older one", it->second.string(), *why);
+  }
+  return std::nullopt;
+}
+
 std::filesystem::path CheckpointStore::Write(
     const std::function<void(const std::filesystem::path&)>& write) {
   const auto all = List();
@@ -53,24 +151,23 @@ std::filesystem::path CheckpointStore::Write(
   std::snprintf(name, sizeof name, "%s%06lld", kPrefix.data(), static_cast<long long>(next));
   std::filesystem::path final_dir = dir_ / name;  // not const: returned by move
   const std::filesystem::path tmp = dir_ / (std::string(name) + ".tmp");
-  std::filesystem::remove_all(tmp);
-  std::filesystem::create_directories(tmp);
   try {
+    std::filesystem::remove_all(tmp);
+    std::filesystem::create_directories(tmp);
     write(tmp);
+    WriteManifest(tmp);
+    std::filesystem::rename(tmp, final_dir);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove_all(tmp, ignored);
     throw;
   }
-  std::filesystem::rename(tmp, final_dir);
   // Older checkpoints beyond `keep`, and leftovers of interrupted writes.
   auto complete = List();
   for (size_t i = 0; i + static_cast<size_t>(keep_) < complete.size(); ++i) {
     std::filesystem::remove_all(complete[i].second);
   }
-  for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
-    if (entry.path().extension() == ".tmp") std::filesystem::remove_all(entry.path());
-  }
+  RemoveInterrupted(dir_);
   return final_dir;
 }
 

@@ -10,7 +10,8 @@ namespace flam::learner {
 namespace {
 
 constexpr const char* kMagic = "flam-ingest-tracker";
-constexpr int kVersion = 1;
+// 1: open pieces saved as closed; 2: open pieces kept (the replay buffer saves them too).
+constexpr int kVersion = 2;
 
 }  // namespace
 
@@ -109,7 +110,8 @@ std::string IngestTracker::Save() const {
     os << "actor " << actor_id << ' ' << actor.floor << ' ' << actor.episodes.size() << '\n';
     for (const auto& [episode_id, e] : actor.episodes) {
       os << "episode " << episode_id << ' ' << e.next_segment << ' ' << e.next_step << ' '
-         << (e.finished ? 1 : 0) << ' ' << e.pieces << '\n';
+         << (e.finished ? 1 : 0) << ' ' << e.pieces << ' ' << (e.piece_open ? 1 : 0) << ' '
+         << e.piece_start << '\n';
     }
   }
   return os.str();
@@ -124,7 +126,7 @@ void IngestTracker::Load(const std::string& text) {
   int version = 0;
   size_t n_actors = 0;
   if (!(is >> magic >> version >> n_actors) || magic != kMagic) fail("no header");
-  if (version != kVersion) fail("version " + std::to_string(version));
+  if (version < 1 || version > kVersion) fail("version " + std::to_string(version));
   std::map<uint32_t, Actor> actors;
   for (size_t i = 0; i < n_actors; ++i) {
     std::string tag;
@@ -141,6 +143,13 @@ void IngestTracker::Load(const std::string& text) {
       if (!(is >> tag >> episode_id >> e.next_segment >> e.next_step >> finished >> e.pieces) ||
           tag != "episode") {
         fail("episode record " + std::to_string(j) + " of actor " + std::to_string(actor_id));
+      }
+      if (version >= 2) {
+        int open = 0;
+        if (!(is >> open >> e.piece_start)) {
+          fail("episode record " + std::to_string(j) + " of actor " + std::to_string(actor_id));
+        }
+        e.piece_open = open != 0 && e.pieces > 0;
       }
       e.finished = finished != 0;
       actor.finished += e.finished ? 1 : 0;

@@ -69,8 +69,9 @@ class IngestTracker {
 
   size_t open_pieces() const;
 
-  // Text form for checkpoints. The buffer saves complete episodes only, so open pieces are saved as
-  // closed: after a resume their episodes continue in a fresh piece.
+  // Text form for checkpoints, open pieces included (the replay buffer saves their segments too):
+  // after a resume an episode continues in its piece with the segment after the checkpoint. An
+  // open piece restored without a continuation expires as any idle piece does.
   std::string Save() const;
   // Replaces the state with a Save()d one. Throws std::runtime_error naming the problem.
   void Load(const std::string& text);

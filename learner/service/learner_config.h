@@ -27,10 +27,14 @@ struct LearnerSettings {
   int64_t buffer_size = 1'000'000;
   int64_t max_update_lag = 1000;  // owed updates at which ingest pauses (0: never pauses)
   int publish_every = 50;         // updates between weights publications
-  double checkpoint_minutes = 10;
+  // Every 1.5 minutes: a restarted learner recovers what it had ingested from the newest checkpoint
+  // and what came after from the writers' history, which holds the newest kSegmentHistory (64)
+  // segments per actor: 93 s of an actor at 100 env steps/s (docs/reliability.md).
+  double checkpoint_minutes = 1.5;
   int keep_checkpoints = 2;
-  double lambda = -1;  // < 0: train on the reward service's R; else Eq. 7 with this
-  int obs_dim = 0;     // 0: from the task registry (needs the sim library)
+  int checkpoint_retries = 3;  // consecutive failed periodic checkpoints before the learner stops
+  double lambda = -1;          // < 0: train on the reward service's R; else Eq. 7 with this
+  int obs_dim = 0;             // 0: from the task registry (needs the sim library)
   int action_dim = 0;
   int episode_length = 0;
   std::string run_dir;  // --run-dir; "": runs/<run>/learner
@@ -84,6 +88,10 @@ struct LearnerSettings {
             Range<double>{0.01, 1e6});
     v.Field("keep_checkpoints", keep_checkpoints, "newest checkpoints kept in run_dir",
             Range<int>{1, 1000});
+    v.Field("checkpoint_retries", checkpoint_retries,
+            "failed periodic checkpoints in a row that are retried (the previous checkpoint is "
+            "kept) before the learner stops with an error (0: stop at the first)",
+            Range<int>{0, 1'000'000});
     v.Field("lambda", lambda,
             "Eq. 7 lambda to recombine R = R_T + lambda q/l_e R_S (< 0: the reward service's R)",
             Range<double>{-1, 100});

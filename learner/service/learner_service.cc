@@ -86,6 +86,13 @@ struct LearnerService::Impl {
        common::MetricsRegistry& r);
 
   void Resume();
+  // Records the first failure of any thread (what failed and why) and wakes every thread so the
+  // run stops; Run() then rethrows it as one error.
+  void Fail(const std::string& where, const std::string& what);
+  bool failed() const;
+  // A checkpoint: "" when written, else what failed with the free space where it writes (the
+  // previous checkpoint is kept).
+  std::string TryCheckpoint();
   uint32_t ReadPublishedVersion() const;
   void SavePublishedVersion(uint32_t published) const;  // weights thread
   void Checkpoint();
@@ -160,6 +167,10 @@ struct LearnerService::Impl {
 
   std::unique_ptr<status::StatusPublisher> status;
   int shutdown_callback = -1;
+
+  mutable std::mutex failure_mu;  // guards `failure`
+  std::string failure;            // the first failure of any thread ("" while none)
+  int64_t log_rows_at_checkpoint = 0;
 };
 
 LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transport::Participant> p,
@@ -211,7 +222,9 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
     }
   }
   if (s.resume) Resume();
-  log = std::make_unique<RunLog>(run_dir, s.resume);
+  // A resumed log keeps the rows of the checkpoint: the episodes finished after it arrive again
+  // (the writers' history) and are logged again, once.
+  log = std::make_unique<RunLog>(run_dir, s.resume, s.resume ? log_rows_at_checkpoint : -1);
   spdlog::info(
       "learner {}: task {} (obs {}, action {}, episode {}), {} parameters, {}; seed steps {}, "
       "{} updates per env step, budget {} env steps; run dir {}",
@@ -238,9 +251,10 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
 }
 
 void LearnerService::Impl::Resume() {
-  const auto newest = checkpoints.Newest();
+  const auto newest = checkpoints.NewestIntact();
   if (!newest) {
-    throw std::runtime_error("--resume: no checkpoint in " + checkpoints.dir().string());
+    throw std::runtime_error("--resume: no intact checkpoint in " + checkpoints.dir().string() +
+                             (checkpoints.Newest() ? " (every one fails verification)" : ""));
   }
   const CheckpointExtras ex = agent->LoadCheckpoint(*newest / "agent.pt");
   auto counter = [&](const std::string& key) {
@@ -274,6 +288,9 @@ void LearnerService::Impl::Resume() {
   eval_episodes.Add(static_cast<uint64_t>(counter("eval_episodes")));
   duplicates.Add(static_cast<uint64_t>(counter("duplicates")));
   gaps.Add(static_cast<uint64_t>(counter("gaps")));
+  // Checkpoints written before the log's row count was kept: the whole log is kept.
+  const auto rows = ex.counters.find("log_rows");
+  log_rows_at_checkpoint = rows == ex.counters.end() ? -1 : rows->second;
   spdlog::info(
       "resumed from {}: {} updates, {} env steps ingested, weights version {}, {} "
       "transitions in the replay buffer",
@@ -330,6 +347,7 @@ void LearnerService::Impl::Checkpoint() {
   ex.counters["obs_dim"] = dims.obs_dim;
   ex.counters["action_dim"] = dims.action_dim;
   ex.counters["elapsed_ms"] = static_cast<int64_t>(Elapsed() * 1000);
+  ex.counters["log_rows"] = static_cast<int64_t>(log->rows());
   ex.text = {{"task", cfg.run.task}, {"ingest", tracker.Save()}};
   const auto dir = checkpoints.Write([&](const std::filesystem::path& tmp) {
     buffer->Save(tmp / "buffer.bin");
@@ -337,6 +355,42 @@ void LearnerService::Impl::Checkpoint() {
   });
   spdlog::info("checkpoint {} ({} updates, {} env steps, weights version {})", dir.string(),
                ex.counters["updates"], ex.counters["env_steps_ingested"], version.load());
+}
+
+void LearnerService::Impl::Fail(const std::string& where, const std::string& what) {
+  {
+    std::lock_guard lock(failure_mu);
+    if (!failure.empty()) return;
+    failure = where + ": " + what;
+  }
+  {
+    std::lock_guard lock(mu);
+    stop_ingest = true;
+    cv.notify_all();
+  }
+  std::lock_guard lock(weights_mu);
+  weights_stop = true;
+  weights_cv.notify_all();
+}
+
+bool LearnerService::Impl::failed() const {
+  std::lock_guard lock(failure_mu);
+  return !failure.empty();
+}
+
+std::string LearnerService::Impl::TryCheckpoint() {
+  try {
+    Checkpoint();
+    return "";
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    const auto space = std::filesystem::space(checkpoints.dir(), ec);
+    return fmt::format(
+        "checkpoint in {} failed: {} ({}; the previous checkpoint is kept)",
+        checkpoints.dir().string(), e.what(),
+        ec ? "free space unknown"
+           : fmt::format("{:.2f} MB free there", static_cast<double>(space.available) / 1e6));
+  }
 }
 
 void LearnerService::Impl::Collect() {
@@ -563,73 +617,98 @@ std::filesystem::path LearnerService::run_dir() const { return impl_->run_dir; }
 LearnerStats LearnerService::Run() {
   Impl& m = *impl_;
   const LearnerSettings& s = m.s;
-  std::thread weights_thread([&m] { m.WeightsLoop(); });
-  std::thread ingest_thread([&m] { m.IngestLoop(); });
+  // Every thread catches what it throws: the first failure stops the run, the others finish what
+  // they own, and Run() reports it as one error (never std::terminate).
+  auto guarded = [&m](const char* where, auto&& body) {
+    try {
+      body();
+    } catch (const std::exception& e) {
+      m.Fail(where, e.what());
+    } catch (...) {
+      m.Fail(where, "unknown exception");
+    }
+  };
+  std::thread weights_thread([&] { guarded("publishing weights", [&] { m.WeightsLoop(); }); });
+  std::thread ingest_thread([&] { guarded("ingesting segments", [&] { m.IngestLoop(); }); });
   PlotTrigger plot([&m] { m.log->WriteCurve(); });
-  m.PublishWeights();  // the model spec (and act_randomly while seeding) for every actor
-  m.status->SetState(m.schedule.ActRandomly(m.updates) ? names::kStateSeeding
-                                                       : names::kStateRunning);
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(s.checkpoint_minutes * 60.0));
-  auto next_checkpoint = std::chrono::steady_clock::now() + period;
-  int64_t nodata_commits = -1;  // `commits` when the buffer last had nothing to sample
-  int64_t published_at = m.updates;
   bool interrupted = false;
-  for (;;) {
-    int64_t commits_now = 0;
-    bool update = false, finished = false;
-    {
-      std::unique_lock lock(m.mu);
-      auto ready = [&] {
-        update = m.schedule.Allowed(m.ingested) > m.updates && m.commits != nodata_commits;
-        // Budget spent: done once the owed updates are (or once no data can come to make them).
-        finished = m.budget_spent &&
-                   (m.schedule.Allowed(m.ingested) <= m.updates || m.commits == nodata_commits);
-        return update || finished || common::ShutdownRequested();
-      };
-      m.cv.wait_until(lock, next_checkpoint, ready);
-      commits_now = m.commits;
-      m.status->SetState(m.schedule.ActRandomly(m.updates) ? names::kStateSeeding
-                                                           : names::kStateRunning);
+  int64_t published_at = m.updates;
+  guarded("updating", [&] {
+    m.PublishWeights();  // the model spec (and act_randomly while seeding) for every actor
+    m.status->SetState(m.schedule.ActRandomly(m.updates) ? names::kStateSeeding
+                                                         : names::kStateRunning);
+    auto next_checkpoint = std::chrono::steady_clock::now() + period;
+    int failed_checkpoints = 0;
+    int64_t nodata_commits = -1;  // `commits` when the buffer last had nothing to sample
+    for (;;) {
+      int64_t commits_now = 0;
+      bool update = false, finished = false;
+      {
+        std::unique_lock lock(m.mu);
+        auto ready = [&] {
+          update = m.schedule.Allowed(m.ingested) > m.updates && m.commits != nodata_commits;
+          // Budget spent: done once the owed updates are (or once no data can come to make them).
+          finished = m.budget_spent &&
+                     (m.schedule.Allowed(m.ingested) <= m.updates || m.commits == nodata_commits);
+          return update || finished || m.stop_ingest || common::ShutdownRequested();
+        };
+        m.cv.wait_until(lock, next_checkpoint, ready);
+        commits_now = m.commits;
+        m.status->SetState(m.schedule.ActRandomly(m.updates) ? names::kStateSeeding
+                                                             : names::kStateRunning);
+      }
+      if (m.failed()) return;
+      if (common::ShutdownRequested()) {
+        interrupted = true;
+        return;
+      }
+      if (std::chrono::steady_clock::now() >= next_checkpoint) {
+        const std::string why = m.TryCheckpoint();
+        if (why.empty()) {
+          failed_checkpoints = 0;
+        } else if (++failed_checkpoints > s.checkpoint_retries) {
+          throw std::runtime_error(
+              fmt::format("{} (failure {} in a row; learner.checkpoint_retries is {})", why,
+                          failed_checkpoints, s.checkpoint_retries));
+        } else {
+          spdlog::warn("{}; retried at the next checkpoint ({} of {} retries)", why,
+                       failed_checkpoints, s.checkpoint_retries);
+        }
+        next_checkpoint = std::chrono::steady_clock::now() + period;
+      }
+      if (finished) return;
+      if (!update) continue;
+      const UpdateStats st = m.agent->Update(*m.buffer);
+      if (st.status == UpdateStatus::kNoData) {
+        nodata_commits = commits_now;  // wait for the next accepted segment
+        common::WarnOnce("learner.nodata",
+                         "no complete episode of horizon+1 steps in the replay buffer yet; updates "
+                         "wait for one");
+        continue;
+      }
+      if (st.status == UpdateStatus::kApplied) {
+        std::lock_guard lock(m.losses_mu);
+        m.losses = st;
+        m.total_loss.Set(st.total_loss);
+      }
+      int64_t done;
+      {
+        std::lock_guard lock(m.mu);
+        done = ++m.updates;
+        m.cv.notify_all();  // the ingest thread may wait for the owed updates to shrink
+      }
+      m.updates_counter.Add();
+      if (done == m.schedule.seed_steps()) {
+        spdlog::info("seed burst done ({} updates); actors now act with the agent", done);
+      }
+      if (done - published_at >= s.publish_every || done == m.schedule.seed_steps()) {
+        m.PublishWeights();
+        published_at = done;
+      }
     }
-    if (common::ShutdownRequested()) {
-      interrupted = true;
-      break;
-    }
-    if (std::chrono::steady_clock::now() >= next_checkpoint) {
-      m.Checkpoint();
-      next_checkpoint = std::chrono::steady_clock::now() + period;
-    }
-    if (finished) break;
-    if (!update) continue;
-    const UpdateStats st = m.agent->Update(*m.buffer);
-    if (st.status == UpdateStatus::kNoData) {
-      nodata_commits = commits_now;  // wait for the next accepted segment
-      common::WarnOnce("learner.nodata",
-                       "no complete episode of horizon+1 steps in the replay buffer yet; updates "
-                       "wait for one");
-      continue;
-    }
-    if (st.status == UpdateStatus::kApplied) {
-      std::lock_guard lock(m.losses_mu);
-      m.losses = st;
-      m.total_loss.Set(st.total_loss);
-    }
-    int64_t done;
-    {
-      std::lock_guard lock(m.mu);
-      done = ++m.updates;
-      m.cv.notify_all();  // the ingest thread may wait for the owed updates to shrink
-    }
-    m.updates_counter.Add();
-    if (done == m.schedule.seed_steps()) {
-      spdlog::info("seed burst done ({} updates); actors now act with the agent", done);
-    }
-    if (done - published_at >= s.publish_every || done == m.schedule.seed_steps()) {
-      m.PublishWeights();
-      published_at = done;
-    }
-  }
+  });
   {
     std::lock_guard lock(m.mu);
     m.stop_ingest = true;
@@ -637,17 +716,34 @@ LearnerStats LearnerService::Run() {
   }
   ingest_thread.join();
   m.status->SetState(names::kStateStopping);
-  if (m.updates != published_at) m.PublishWeights();
-  m.Checkpoint();
+  if (!m.failed()) {
+    // What this process owns: the newest weights and a final checkpoint. A failed final
+    // checkpoint is the run's error; the previous one stays.
+    guarded("publishing the final weights", [&] {
+      if (m.updates != published_at) m.PublishWeights();
+    });
+    if (const std::string why = m.TryCheckpoint(); !why.empty())
+      m.Fail("the final checkpoint", why);
+  }
   {
     std::lock_guard lock(m.weights_mu);
     m.weights_stop = true;
     m.weights_cv.notify_all();
   }
   weights_thread.join();
-  m.weights_writer.WaitForAcknowledgments(kFinalAckTimeout);
+  guarded("the final acknowledgments",
+          [&] { m.weights_writer.WaitForAcknowledgments(kFinalAckTimeout); });
   m.log->WriteCurve();
   LearnerStats stats = m.Snapshot();
+  m.status->Stop();
+  {
+    std::lock_guard lock(m.failure_mu);
+    if (!m.failure.empty()) {
+      throw std::runtime_error(fmt::format("learner {} stopped after {} updates, {} env steps: {}",
+                                           s.id, stats.updates, stats.env_steps_ingested,
+                                           m.failure));
+    }
+  }
   spdlog::info(
       "learner {}: {} after {} updates, {} env steps ingested, weights version {}, {} "
       "episodes",
@@ -655,7 +751,6 @@ LearnerStats LearnerService::Run() {
       stats.weights_version, stats.episodes);
   spdlog::info("training episodes acted with learned weights: {}; with random actions: {}",
                m.policy_acted.Describe(), m.random_acted.Describe());
-  m.status->Stop();
   return stats;
 }
 

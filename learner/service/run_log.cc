@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "common/log.h"
 #include "common/plot.h"
@@ -33,10 +34,33 @@ const std::vector<std::string>& RunLog::Columns() {
   return columns;
 }
 
-RunLog::RunLog(const std::filesystem::path& run_dir, bool append)
+RunLog::RunLog(const std::filesystem::path& run_dir, bool append, int64_t keep_rows)
     : curve_path_(run_dir / "learning_curve.png") {
   const auto csv_path = run_dir / "log.csv";
   const bool existing = append && std::filesystem::exists(csv_path);
+  if (existing && keep_rows >= 0) {
+    // Header + the first keep_rows lines, written beside and renamed over.
+    std::ifstream in(csv_path);
+    std::string text, line;
+    int64_t kept = -1;  // the header is line -1
+    while (kept < keep_rows && std::getline(in, line)) {
+      text += line + "\n";
+      ++kept;
+    }
+    const bool longer = static_cast<bool>(std::getline(in, line));
+    in.close();
+    if (longer) {
+      const auto tmp = csv_path.string() + ".tmp";
+      std::ofstream out(tmp, std::ios::trunc);
+      out << text;
+      out.flush();
+      if (!out) throw std::runtime_error("cannot rewrite " + csv_path.string());
+      out.close();
+      std::filesystem::rename(tmp, csv_path);
+      spdlog::info("{}: kept the {} rows of the checkpoint; the episodes after it are logged again",
+                   csv_path.string(), kept);
+    }
+  }
   if (existing) {
     const common::CsvTable table = common::ReadCsv(csv_path);
     const int steps = table.Column("env_steps"), ret = table.Column("return"),

@@ -38,9 +38,11 @@ class RunLog {
   // The CSV's columns, in order.
   static const std::vector<std::string>& Columns();
 
-  // Creates run_dir/log.csv, or with `append` extends it (reading its rows back for the curve).
-  // Throws std::runtime_error when the file cannot be written or has other columns.
-  RunLog(const std::filesystem::path& run_dir, bool append);
+  // Creates run_dir/log.csv, or with `append` extends it (reading its rows back for the curve),
+  // first cutting it to its first `keep_rows` rows when it has more (a resume: the rows logged
+  // after the checkpoint will be logged again; < 0 keeps every row). Throws std::runtime_error when
+  // the file cannot be written or has other columns.
+  RunLog(const std::filesystem::path& run_dir, bool append, int64_t keep_rows = -1);
 
   void Add(const EpisodeRecord& record);
   size_t rows() const;

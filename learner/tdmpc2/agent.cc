@@ -339,6 +339,11 @@ struct Agent::Impl {
     try {
       ar.save_to(tmp.string());
       std::filesystem::rename(tmp, path);
+    } catch (const c10::Error& e) {
+      // Without libtorch's backtrace: one line names the file and the cause.
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      CheckpointError(path, std::string("cannot be written: ") + e.what_without_backtrace());
     } catch (const std::exception& e) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);

@@ -1,16 +1,21 @@
 #include "learner/tdmpc2/replay_buffer.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 
+#include "common/checksum.h"
+
 namespace flam::learner {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'L', 'A', 'M', 'R', 'P', 'L', 'Y'};
-constexpr uint32_t kFormatVersion = 1;
+// 1: complete episodes; 2: also the open episodes (their segments so far), so that a resumed
+// learner continues them where they stopped.
+constexpr uint32_t kFormatVersion = 2;
 
 bool AllFinite(std::span<const float> v) {
   for (float x : v) {
@@ -20,17 +25,7 @@ bool AllFinite(std::span<const float> v) {
 }
 
 // FNV-1a over the payload, to tell a corrupt file from a valid one.
-class Checksum {
- public:
-  void Add(const void* data, size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) h_ = (h_ ^ p[i]) * 0x100000001B3ULL;
-  }
-  uint64_t Value() const { return h_; }
-
- private:
-  uint64_t h_ = 0xCBF29CE484222325ULL;
-};
+using Checksum = common::Fnv1a64;
 
 class Writer {
  public:
@@ -50,7 +45,11 @@ class Writer {
     const uint64_t c = sum_.Value();
     out_.write(reinterpret_cast<const char*>(&c), sizeof(c));
     out_.close();
-    if (!out_) throw std::runtime_error("replay buffer: writing '" + path.string() + "' failed");
+    if (!out_) {
+      // errno is what the failed write or close left (a full disk: ENOSPC).
+      throw std::runtime_error("replay buffer: writing '" + path.string() +
+                               "' failed: " + std::strerror(errno));
+    }
   }
 
  private:
@@ -92,6 +91,7 @@ class Reader {
 };
 
 struct FileHeader {
+  uint32_t version = 0;
   int32_t obs_dim = 0;
   int32_t action_dim = 0;
   int32_t horizon = 0;
@@ -110,11 +110,12 @@ FileHeader ReadHeader(Reader& r) {
   r.Raw(magic, sizeof(magic));
   if (std::memcmp(magic, kMagic, sizeof(magic)) != 0) r.Fail("not a FLAM replay buffer file");
   const auto version = r.Get<uint32_t>();
-  if (version != kFormatVersion) {
-    r.Fail("format version " + std::to_string(version) + " is not supported (expected " +
+  if (version < 1 || version > kFormatVersion) {
+    r.Fail("format version " + std::to_string(version) + " is not supported (expected 1 to " +
            std::to_string(kFormatVersion) + ")");
   }
   FileHeader h;
+  h.version = version;
   h.obs_dim = r.Get<int32_t>();
   h.action_dim = r.Get<int32_t>();
   h.horizon = r.Get<int32_t>();
@@ -391,6 +392,18 @@ void ReplayBuffer::Save(const std::filesystem::path& path) const {
         w.Raw(&reward_[static_cast<size_t>((e.start + k) % capacity_)], sizeof(float));
       }
     }
+    // The open episodes: key, steps so far, then their obs, actions and rewards as staged.
+    std::lock_guard open_lock(open_mutex_);
+    w.Put(static_cast<int64_t>(open_.size()));
+    for (const auto& [key, e] : open_) {
+      w.Put(key.actor);
+      w.Put(key.env);
+      w.Put(key.episode);
+      w.Put(e.steps);
+      w.Raw(e.obs.data(), e.obs.size() * sizeof(float));
+      w.Raw(e.action.data(), e.action.size() * sizeof(float));
+      w.Raw(e.reward.data(), e.reward.size() * sizeof(float));
+    }
     w.Finish(tmp);
   }
   std::filesystem::rename(tmp, path);
@@ -417,6 +430,22 @@ void ReplayBuffer::Load(const std::filesystem::path& path) {
       r.Raw(scratch.data(), e.steps * a * sizeof(float));
       r.Raw(scratch.data(), e.steps * sizeof(float));
     }
+    if (h.version >= 2) {
+      const auto n_open = r.Get<int64_t>();
+      if (n_open < 0) r.Fail("negative open-episode count");
+      for (int64_t i = 0; i < n_open; ++i) {
+        EpisodeKey key;
+        key.actor = r.Get<uint64_t>();
+        key.env = r.Get<uint64_t>();
+        key.episode = r.Get<uint64_t>();
+        const auto steps = r.Get<int64_t>();
+        if (steps < 1 || steps + 1 > capacity_) r.Fail("an open episode has a bad length");
+        scratch.resize(std::max((steps + 1) * o, steps * a));
+        r.Raw(scratch.data(), (steps + 1) * o * sizeof(float));
+        r.Raw(scratch.data(), steps * a * sizeof(float));
+        r.Raw(scratch.data(), steps * sizeof(float));
+      }
+    }
     r.CheckEnd();
   }
   // Pass 2 replaces the contents.
@@ -438,6 +467,26 @@ void ReplayBuffer::Load(const std::filesystem::path& path) {
     r.Raw(reward.data(), reward.size() * sizeof(float));
     CommitLocked(e.key, obs.data(), action.data(), reward.data(), e.steps, e.terminated,
                  e.truncated);
+  }
+  std::lock_guard open_lock(open_mutex_);
+  open_.clear();
+  if (h.version >= 2) {
+    const auto n_open = r.Get<int64_t>();
+    for (int64_t i = 0; i < n_open; ++i) {
+      EpisodeKey key;
+      key.actor = r.Get<uint64_t>();
+      key.env = r.Get<uint64_t>();
+      key.episode = r.Get<uint64_t>();
+      OpenEpisode e;
+      e.steps = r.Get<int64_t>();
+      e.obs.resize(static_cast<size_t>(e.steps + 1) * o);
+      e.action.resize(static_cast<size_t>(e.steps) * a);
+      e.reward.resize(static_cast<size_t>(e.steps));
+      r.Raw(e.obs.data(), e.obs.size() * sizeof(float));
+      r.Raw(e.action.data(), e.action.size() * sizeof(float));
+      r.Raw(e.reward.data(), e.reward.size() * sizeof(float));
+      open_[key] = std::move(e);
+    }
   }
 }
 

@@ -116,11 +116,13 @@ class ReplayBuffer {
 
   ReplayStats Stats() const;
 
-  // Writes the complete episodes to `path` (temp file + rename; open episodes are not saved).
+  // Writes the complete episodes and the open ones (their segments so far) to `path` (temp file +
+  // rename).
   void Save(const std::filesystem::path& path) const;
-  // Replaces the complete episodes with those in `path` (FIFO eviction applies if the file holds
-  // more than the capacity). Throws std::runtime_error naming the problem for a missing, foreign,
-  // truncated or corrupt file or mismatched dims; the buffer is unchanged then.
+  // Replaces the complete and open episodes with those in `path` (FIFO eviction applies if the
+  // file holds more than the capacity; a version-1 file has no open episodes). Throws
+  // std::runtime_error naming the problem for a missing, foreign, truncated or corrupt file or
+  // mismatched dims; the buffer is unchanged then.
   void Load(const std::filesystem::path& path);
 
  private:

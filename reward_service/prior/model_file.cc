@@ -4,19 +4,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/checksum.h"
+
 namespace flam::reward {
 
 namespace {
 
 constexpr char kMagic[8] = {'F', 'L', 'A', 'M', 'P', 'R', 'I', '\x01'};
-
-uint64_t Fnv1a(const char* data, size_t n, uint64_t h = 0xcbf29ce484222325ULL) {
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 }  // namespace
 
@@ -56,7 +50,7 @@ void WriteModelFile(const std::filesystem::path& path, const PriorModelData& m) 
   for (const auto& t : m.tensors) {
     blob.append(reinterpret_cast<const char*>(t.data.data()), t.data.size() * sizeof(float));
   }
-  const uint64_t hash = Fnv1a(blob.data(), blob.size());
+  const uint64_t hash = common::Fnv1a64Of(blob.data(), blob.size());
   blob.append(reinterpret_cast<const char*>(&hash), sizeof hash);
   const auto tmp = path.string() + ".tmp";
   {
@@ -125,7 +119,7 @@ PriorModelData ReadModelFile(const std::filesystem::path& path) {
     }
     uint64_t stored = 0;
     std::memcpy(&stored, blob.data() + blob.size() - 8, 8);
-    if (stored != Fnv1a(blob.data(), blob.size() - 8)) {
+    if (stored != common::Fnv1a64Of(blob.data(), blob.size() - 8)) {
       throw ModelFileError("motion prior file '" + name + "' is corrupt (checksum mismatch)");
     }
     const char* data = blob.data() + header_at + len;

@@ -33,7 +33,7 @@ flam_test(system_tests
     end_to_end_test.cc
     fault_test.cc
     two_hosts_test.cc
-  DEPS flam_system_test_support flam_common
+  DEPS flam_system_test_support flam_checkpoint_store flam_common
   LABELS system
   TIMEOUT 400)
 add_dependencies(system_tests ${FLAM_SYSTEM_TEST_EXES})

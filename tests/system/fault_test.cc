@@ -6,13 +6,28 @@
 //    must publish fewer than that while no reward service reads;
 //  - a mixed-vendor run (actors on Cyclone DDS, reward service and learner on Fast DDS) whose
 //    learner is killed with -9 and restarted with --resume: updates, weights version and replay
-//    size continue from the checkpoint, and the actors take the resumed learner's weights.
+//    size continue from the checkpoint, and the actors take the resumed learner's weights;
+//  - the learner killed with -9 at random times ten times over with its actors running, each time
+//    restarted by a plain `deploy/flam up --roles learner` (which resumes): every env step the
+//    actors sent is ingested exactly once (gaps 0), and log.csv has each episode once, in order;
+//  - a learner whose run folder is on a tiny filesystem (a tmpfs the test mounts; root only):
+//    when a checkpoint no longer fits it stops with one error line naming the cause and the free
+//    space, exits 1 (not an abort), keeps its last checkpoint intact and leaves no temporary files.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
+#include <iostream>
+#include <random>
 #include <regex>
+#include <set>
 #include <sstream>
+#include <thread>
 
+#include "learner/service/checkpoint_store.h"
 #include "tests/system/system_run.h"
 
 namespace flam::system_test {
@@ -190,6 +205,120 @@ TEST(FaultTest, MixedVendorRunResumesAKilledLearnerFromItsCheckpoint) {
   const int64_t continued = after.empty() ? std::stoll(r[3]) : std::stoll(after[0]);
   EXPECT_GE(continued, actors_version) << run.Log("learner");
   EXPECT_GT(back->WeightsVersion("learner", 0), continued);
+}
+
+TEST(FaultTest, TenKillsOfTheLearnerLoseNoStepAndLogNoEpisodeTwice) {
+  SystemRun run("learner-loop", 128, TinyRunYaml());
+  const std::vector<std::string> every_3s = {"--set", "learner.checkpoint_minutes=0.05"};
+  std::vector<std::string> up_args = {"--actors", "2"};
+  up_args.insert(up_args.end(), every_3s.begin(), every_3s.end());
+  const CommandResult up = run.Flam("up", up_args);
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> delay_s(0.5, 4.0);
+  std::string last;
+  double updates_before = 0;
+  for (int kill = 0; kill < 10; ++kill) {
+    // The learner is back and working (updates beyond those it resumed with).
+    const auto working = run.WaitFor(
+        4,
+        [&](const Snapshot& s) { return s.Metric("learner", 0, "updates") > updates_before + 5; },
+        kWait, &last);
+    ASSERT_TRUE(working.has_value()) << "kill " << kill << ": the learner did not work:\n"
+                                     << last;
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay_s(rng)));
+    updates_before = run.Top(4).Metric("learner", 0, "updates", updates_before);
+    ASSERT_TRUE(run.Kill9("learner")) << "kill " << kill;
+    std::vector<std::string> again = {"--roles", "learner"};  // resumes: the run has checkpoints
+    again.insert(again.end(), every_3s.begin(), every_3s.end());
+    const CommandResult restart = run.Flam("up", again);
+    ASSERT_EQ(restart.exit_code, 0) << "kill " << kill << ":\n" << restart.output;
+    ASSERT_NE(restart.output.find("resumes from the newest"), std::string::npos) << restart.output;
+    updates_before = 0;  // whatever it resumed with; it must make progress from there
+  }
+  // The actors stop (publishing their running episodes), and the learner must end up with every
+  // env step they took.
+  ASSERT_EQ(run.Flam("scale", {"--actors", "0"}).exit_code, 0);
+  const std::regex stopped(R"(actor (\d+): stopped after (\d+) env steps)");
+  double sent = 0;
+  for (const std::string actor : {"actor-0", "actor-1"}) {
+    const auto m = LastMatch(run.Log(actor), stopped);
+    ASSERT_FALSE(m.empty()) << run.Log(actor);
+    sent += std::stod(m[1]);
+  }
+  const auto all_in = run.WaitFor(
+      2, [&](const Snapshot& s) { return s.Metric("learner", 0, "env_steps_ingested") >= sent; },
+      kWait, &last);
+  ASSERT_TRUE(all_in.has_value()) << "the learner did not get all " << sent
+                                  << " env steps the actors sent:\n"
+                                  << last;
+  EXPECT_EQ(all_in->Metric("learner", 0, "env_steps_ingested"), sent) << "nothing twice";
+  EXPECT_EQ(all_in->Metric("learner", 0, "gaps"), 0) << "no episode lost a piece";
+  ASSERT_EQ(run.Flam("down", {"--timeout", "30"}).exit_code, 0);
+  // log.csv: every episode once, env_steps never going back.
+  std::ifstream csv(run.run_dir() / "learner" / "log.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::set<std::pair<std::string, std::string>> episodes;
+  double previous_steps = -1;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 4u) << line;
+    EXPECT_TRUE(episodes.insert({cells[2], cells[3]}).second) << "logged twice: " << line;
+    EXPECT_GE(std::stod(cells[0]), previous_steps) << "env_steps went back: " << line;
+    previous_steps = std::stod(cells[0]);
+    ++rows;
+  }
+  EXPECT_GT(rows, 5);
+  std::cout << "10 kills: " << sent << " env steps sent, all ingested once; " << rows
+            << " episodes logged\n";
+}
+
+TEST(FaultTest, ALearnerOnAFullDiskStopsWithOneErrorAndKeepsItsCheckpoint) {
+  if (geteuid() != 0) GTEST_SKIP() << "mounting the tiny tmpfs needs root";
+  SystemRun run("disk-full", 127, TinyRunYaml());
+  const std::filesystem::path learner_dir = run.run_dir() / "learner";
+  std::filesystem::create_directories(learner_dir);
+  if (mount("tmpfs", learner_dir.c_str(), "tmpfs", 0, "size=600k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  }
+  struct Unmount {
+    std::filesystem::path dir;
+    ~Unmount() { umount2(dir.c_str(), MNT_DETACH); }
+  } unmount{learner_dir};
+  const CommandResult up = run.Flam("up", {"--roles", "reward,actors", "--actors", "2"});
+  ASSERT_EQ(up.exit_code, 0) << up.output;
+  // The learner as a child of the test, so that its exit status is seen: checkpoints every 3 s,
+  // none retried; the replay buffer outgrows the 600 KB within a minute.
+  const CommandResult learner = RunCommand(
+      {(BinDir() / "flam-learner").string(), "--run", run.name(), "--config", run.config().string(),
+       "--domain", std::to_string(run.domain()), "--run-dir", learner_dir.string(), "--set",
+       "learner.checkpoint_minutes=0.05", "--set", "learner.checkpoint_retries=0"},
+      std::chrono::seconds(240));
+  EXPECT_EQ(learner.exit_code, 1) << learner.output;
+  EXPECT_EQ(learner.output.find("terminate called"), std::string::npos) << learner.output;
+  size_t errors = 0;
+  std::string error_line;
+  std::istringstream lines(learner.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("error:") != std::string::npos) {
+      ++errors;
+      error_line = line;
+    }
+  }
+  EXPECT_EQ(errors, 1u) << learner.output;
+  EXPECT_NE(error_line.find("No space left on device"), std::string::npos) << error_line;
+  EXPECT_NE(error_line.find("MB free there"), std::string::npos) << error_line;
+  // The checkpoints before the disk filled are intact; nothing half-written is left.
+  const learner::CheckpointStore store(learner_dir, 2);
+  ASSERT_TRUE(store.Newest().has_value()) << learner.output;
+  EXPECT_EQ(store.NewestIntact(), store.Newest());
+  for (const auto& e : std::filesystem::directory_iterator(learner_dir / "checkpoints")) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
 }
 
 }  // namespace

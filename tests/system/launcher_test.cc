@@ -194,7 +194,7 @@ TEST_F(LauncherTest, BadRunNamesFlagsAndConfigsStartNothing) {
   EXPECT_THAT(missing.output, HasSubstr("config file '/nonexistent/run.yaml' not found"));
   EXPECT_THAT(missing.output, Not(HasSubstr("started")));
   // A process that rejects the configuration: nothing starts at all.
-  std::ofstream(tmp_.path() / "bin" / "flam-reward.reject");
+  std::ofstream(tmp_.path() / "bin" / "flam-reward.reject") << "1\n";
   const CommandResult rejected = Flam("up");
   EXPECT_NE(rejected.exit_code, 0);
   EXPECT_THAT(rejected.output, HasSubstr("flam-reward rejects the configuration, nothing started"));
@@ -209,7 +209,7 @@ TEST_F(LauncherTest, AProcessThatDiesAtOnceFailsUpAndKeepsTheRunsSettings) {
   const fs::path env = tmp_.path() / "runs" / "launcher" / "launch.env";
   std::stringstream before;
   before << std::ifstream(env).rdbuf();
-  std::ofstream(tmp_.path() / "bin" / "flam-actor.die");
+  std::ofstream(tmp_.path() / "bin" / "flam-actor.die") << "1\n";
   const CommandResult bad = Flam("up", {"--roles", "actors", "--actors", "2", "--set", "a=1"});
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_THAT(bad.output, HasSubstr("exited right after it started"));

@@ -12,6 +12,7 @@
 #include "actors/actor/weights_receiver.h"
 #include "actors/sim/registry.h"
 #include "common/shutdown.h"
+#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "tests/idl/child_process.h"
 #include "tests/idl/test_samples.h"
@@ -203,6 +204,46 @@ TEST_F(ActorTest, RejectsWeightsOfTheWrongShapeAndActsWithGoodOnes) {
       "actor", 3, [](const msg::ProcessStatus& s) { return s.state().to_string() == "stopping"; },
       kDelivery);
   EXPECT_TRUE(stopped.has_value());
+}
+
+// An actor that stays behind the learner's newest published weights (its status says version 20,
+// the actor only ever got 12) flags it after actor.stale_weights_s, and clears it once it catches
+// up.
+TEST_F(ActorTest, WeightsBehindTheLearnersNewestAreFlaggedAndClearedOnceCaughtUp) {
+  config_.actor.stale_weights_s = 0.5;
+  transport::Writer<msg::PolicyWeights> weights(peer_);
+  flam::testing::StatusWatcher watcher(peer_);
+  Actor actor(config_, transport::Participant::Create(config_.transport), registry_);
+  std::thread run([&] { actor.Run(); });
+  const int obs = actor.obs_dim(), act = actor.action_dim();
+  auto v12 = MakeWeights(12, flam::testing::TinyExport(obs, act));
+  ASSERT_TRUE(weights.Write(v12));
+  common::MetricsRegistry learner_metrics;
+  status::StatusOptions so;
+  so.role = std::string(msg::status::kRoleLearner);
+  so.task_id = kTask;
+  so.period = 100ms;
+  status::StatusPublisher learner_status(peer_, learner_metrics, so);
+  learner_status.SetWeightsVersion(20);
+  const auto stale = watcher.WaitFor(
+      "actor", 3,
+      [](const msg::ProcessStatus& s) {
+        return s.weights_version() == 12 && MetricOf(s, "weights_stale") == 1.0;
+      },
+      kDelivery);
+  ASSERT_TRUE(stale.has_value()) << "the actor never flagged its stale weights";
+  EXPECT_GT(*MetricOf(*stale, "weights_behind_s"), 0.5);
+  auto v20 = MakeWeights(20, flam::testing::TinyExport(obs, act));
+  ASSERT_TRUE(weights.Write(v20));
+  const auto current = watcher.WaitFor(
+      "actor", 3,
+      [](const msg::ProcessStatus& s) {
+        return s.weights_version() == 20 && MetricOf(s, "weights_stale") == 0.0;
+      },
+      kDelivery);
+  EXPECT_TRUE(current.has_value()) << "the flag stayed after the actor caught up";
+  common::RequestShutdown();
+  run.join();
 }
 
 TEST_F(ActorTest, AStopPublishesEveryRunningEpisodeAsTruncated) {

@@ -62,5 +62,42 @@ TEST_F(CheckpointStoreTest, AnInterruptedWriteIsNeverTheNewest) {
   EXPECT_FALSE(fs::exists(dir_ / "checkpoints" / "checkpoint-000007.tmp"));
 }
 
+TEST_F(CheckpointStoreTest, ADamagedNewestCheckpointIsSkippedForTheNewestIntactOne) {
+  CheckpointStore store(dir_, 3);
+  store.Write([](const fs::path& tmp) { WriteFile(tmp, "first state"); });
+  const fs::path second = store.Write([](const fs::path& tmp) { WriteFile(tmp, "second state"); });
+  EXPECT_EQ(CheckpointStore::Verify(second), std::nullopt);
+  EXPECT_EQ(*store.NewestIntact(), second);
+  {
+    // One byte changed in place (same size).
+    std::fstream f(second / "state.txt", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(3);
+    f.put('X');
+  }
+  ASSERT_TRUE(CheckpointStore::Verify(second).has_value());
+  EXPECT_NE(CheckpointStore::Verify(second)->find("state.txt does not match its checksum"),
+            std::string::npos);
+  ASSERT_TRUE(store.NewestIntact().has_value());
+  EXPECT_EQ(ReadFile(*store.NewestIntact()), "first state");
+  EXPECT_EQ(*store.Newest(), second) << "damaged, but still the newest complete directory";
+}
+
+TEST_F(CheckpointStoreTest, TruncatedEmptyOrEditedCheckpointsFailVerification) {
+  CheckpointStore store(dir_, 5);
+  const fs::path good = store.Write([](const fs::path& tmp) { WriteFile(tmp, "0123456789"); });
+  const fs::path truncated = store.Write([](const fs::path& tmp) { WriteFile(tmp, "0123456789"); });
+  fs::resize_file(truncated / "state.txt", 4);
+  EXPECT_NE(CheckpointStore::Verify(truncated)->find("has 4 bytes"), std::string::npos);
+  const fs::path edited = store.Write([](const fs::path& tmp) { WriteFile(tmp, "0123456789"); });
+  {
+    std::ofstream m(edited / kCheckpointManifest, std::ios::app);
+    m << "0000000000000000 1 extra\n";
+  }
+  EXPECT_NE(CheckpointStore::Verify(edited)->find("MANIFEST"), std::string::npos);
+  fs::create_directories(dir_ / "checkpoints" / "checkpoint-000009");  // empty
+  EXPECT_EQ(*CheckpointStore::Verify(dir_ / "checkpoints" / "checkpoint-000009"), "no MANIFEST");
+  EXPECT_EQ(*store.NewestIntact(), good);
+}
+
 }  // namespace
 }  // namespace flam::learner

@@ -86,7 +86,7 @@ TEST(IngestTrackerTest, ForgottenFinishedEpisodesStillCountAsDuplicates) {
   EXPECT_EQ(t.Plan(Seg(4, 0)).decision, IngestDecision::kStartPiece);
 }
 
-TEST(IngestTrackerTest, ARestoredStateKeepsDuplicatesAndContinuesOpenEpisodesInAFreshPiece) {
+TEST(IngestTrackerTest, ARestoredStateKeepsDuplicatesAndContinuesOpenEpisodesInTheirPiece) {
   IngestTracker t;
   for (uint32_t i = 0; i < 3; ++i) Offer(t, Seg(5, i));
   Offer(t, Seg(6, 0));
@@ -94,12 +94,23 @@ TEST(IngestTrackerTest, ARestoredStateKeepsDuplicatesAndContinuesOpenEpisodesInA
   restored.Load(t.Save());
   EXPECT_EQ(restored.Plan(Seg(5, 1)).decision, IngestDecision::kDuplicate);
   EXPECT_EQ(restored.Plan(Seg(6, 0)).decision, IngestDecision::kDuplicate);
-  // The open piece of episode 6 was not in the saved buffer: segment 1 starts a new piece.
+  // The open piece of episode 6 is in the saved buffer too: segment 1 continues it.
+  EXPECT_EQ(restored.open_pieces(), 1u);
+  const IngestPlan next = restored.Plan(Seg(6, 1));
+  EXPECT_EQ(next.decision, IngestDecision::kContinue);
+  EXPECT_EQ(next.piece, (EpisodeKey{1, 0, 6}));
+  EXPECT_FALSE(next.gap);
+}
+
+TEST(IngestTrackerTest, AVersionOneStateContinuesOpenEpisodesInAFreshPiece) {
+  // Checkpoints written before open pieces were saved: the buffer had no open episodes, so the
+  // episode continues in a fresh piece.
+  IngestTracker restored;
+  restored.Load("flam-ingest-tracker 1 1\nactor 1 0 1\nepisode 6 1 10 0 1\n");
+  EXPECT_EQ(restored.open_pieces(), 0u);
   const IngestPlan next = restored.Plan(Seg(6, 1));
   EXPECT_EQ(next.decision, IngestDecision::kStartPiece);
   EXPECT_EQ(next.piece, (EpisodeKey{1, 1, 6}));
-  EXPECT_FALSE(next.abandon.has_value());
-  EXPECT_EQ(restored.open_pieces(), 0u);
 }
 
 TEST(IngestTrackerTest, LoadRejectsForeignText) {

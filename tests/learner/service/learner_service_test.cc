@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <thread>
 
 #include "common/csv.h"
@@ -282,13 +283,79 @@ TEST_F(LearnerServiceTest, AShutdownCheckpointsWhatWasIngested) {
   EXPECT_EQ(resumed.Stats().replay_transitions, 80);
 }
 
+// Nothing lost on a resume: an episode still arriving when the learner checkpointed continues in
+// the same replay-buffer piece with the segment after the checkpoint (no gap, no lost steps).
+TEST_F(LearnerServiceTest, AnEpisodeInProgressAtTheCheckpointContinuesAfterTheResume) {
+  config_.learner.steps = 0;  // until stopped
+  const auto second = Episode(1, 101);
+  ASSERT_EQ(second.size(), 3u);
+  {
+    LearnerService learner(config_, transport::Participant::Create(config_.transport), registry_);
+    std::thread run([&] { learner.Run(); });
+    Send(Episode(1, 100));
+    Send({second[0], second[1]});  // 30 of its 40 steps
+    ASSERT_TRUE(WaitMetric("env_steps_ingested", 70));
+    common::RequestShutdown();
+    run.join();
+  }
+  common::ResetShutdownForTesting();
+  config_.learner.resume = true;
+  common::MetricsRegistry registry;
+  LearnerService resumed(config_, transport::Participant::Create(config_.transport), registry);
+  EXPECT_EQ(resumed.Stats().env_steps_ingested, 70);
+  LearnerStats stats;
+  std::thread run([&] { stats = resumed.Run(); });
+  // The writer's history re-delivers the five segments (duplicates); then the episode's last.
+  ASSERT_TRUE(WaitMetric("duplicates", 5));
+  Send({second[2]});
+  ASSERT_TRUE(WaitMetric("episodes", 2));
+  common::RequestShutdown();
+  run.join();
+  EXPECT_EQ(stats.gaps, 0);
+  EXPECT_EQ(stats.env_steps_ingested, 80);
+  EXPECT_EQ(stats.replay_transitions, 80) << "both episodes whole in the buffer";
+}
+
+// A damaged newest checkpoint (a byte changed in agent.pt, where the counters are) is skipped for
+// the newest intact one, and the log keeps the rows that checkpoint had.
+TEST_F(LearnerServiceTest, ADamagedCheckpointIsSkippedAndTheLogKeepsTheCheckpointsRows) {
+  config_.learner.steps = 80;
+  {
+    LearnerService learner(config_, transport::Participant::Create(config_.transport), registry_);
+    std::thread run([&] { learner.Run(); });
+    Send(Episode(1, 100));
+    Send(Episode(1, 101));
+    run.join();
+  }
+  const fs::path checkpoints = run_dir_ / "checkpoints";
+  ASSERT_TRUE(fs::exists(checkpoints / "checkpoint-000001"));
+  fs::copy(checkpoints / "checkpoint-000001", checkpoints / "checkpoint-000002");
+  {
+    std::fstream f(checkpoints / "checkpoint-000002" / "agent.pt",
+                   std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(0, std::ios::end);
+    const auto size = static_cast<std::streamoff>(f.tellg());
+    f.seekp(size / 2);
+    f.put('\x5a');
+  }
+  // A row logged after the checkpoint (the episode arrives again after the resume).
+  std::ofstream(run_dir_ / "log.csv", std::ios::app) << "999,1,1,102,40,1,1,0,0,0,1,1,0,,,,,,1\n";
+  config_.learner.steps = 160;
+  config_.learner.resume = true;
+  common::MetricsRegistry registry;
+  LearnerService resumed(config_, transport::Participant::Create(config_.transport), registry);
+  EXPECT_EQ(resumed.Stats().updates, 80);
+  EXPECT_EQ(resumed.Stats().env_steps_ingested, 80);
+  EXPECT_EQ(common::ReadCsv(run_dir_ / "log.csv").rows.size(), 2u);
+}
+
 TEST_F(LearnerServiceTest, ResumeWithoutACheckpointIsAClearError) {
   config_.learner.resume = true;
   try {
     LearnerService learner(config_, transport::Participant::Create(config_.transport), registry_);
     FAIL() << "resumed from nothing";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("no checkpoint in"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("no intact checkpoint in"));
   }
 }
 

@@ -228,6 +228,35 @@ TEST(ReplayBufferTest, SaveAndLoadRoundTripSamplesIdentically) {
   std::filesystem::remove(path);
 }
 
+TEST(ReplayBufferTest, AnOpenEpisodeIsSavedAndContinuesAfterTheLoad) {
+  // Saved with 2 of its 3 segments, loaded, completed: the same as the whole episode.
+  const auto path = TempPath("flam_replay_open");
+  const Episode e = MakeEpisode(4, 340);
+  ReplayBuffer a(kObs, kAct, 1000, kH);
+  ASSERT_EQ(a.Append(Piece(e, {1, 2, 3}, 0, 145)), AppendStatus::kAppended);
+  ASSERT_EQ(a.Append(Piece(e, {1, 2, 3}, 145, 145)), AppendStatus::kAppended);
+  a.Save(path);
+  ReplayBuffer b(kObs, kAct, 1000, kH);
+  b.Load(path);
+  EXPECT_EQ(b.Stats().open_episodes, 1);
+  EXPECT_EQ(b.Stats().episodes, 0);
+  Segment last = Piece(e, {1, 2, 3}, 290, 50);
+  last.last = true;
+  last.truncated = true;
+  EXPECT_EQ(b.Append(Piece(e, {1, 2, 3}, 145, 145)), AppendStatus::kDuplicate);
+  ASSERT_EQ(b.Append(last), AppendStatus::kCommitted);
+  ReplayBuffer whole(kObs, kAct, 1000, kH);
+  whole.AddEpisode({1, 2, 3}, e.obs, e.action, e.reward, false, true);
+  std::mt19937_64 r1(5), r2(5);
+  Batch x, y;
+  ASSERT_TRUE(whole.Sample(128, r1, x));
+  ASSERT_TRUE(b.Sample(128, r2, y));
+  EXPECT_EQ(x.obs, y.obs);
+  EXPECT_EQ(x.action, y.action);
+  EXPECT_EQ(x.reward, y.reward);
+  std::filesystem::remove(path);
+}
+
 TEST(ReplayBufferTest, CorruptTruncatedForeignOrMismatchedFilesAreClearErrors) {
   const auto path = TempPath("flam_replay_bad");
   ReplayBuffer a(kObs, kAct, 100, kH);

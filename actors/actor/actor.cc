@@ -368,55 +368,88 @@ ActorStats Actor::Run() {
            !common::ShutdownRequested()) {
     }
   }
-  std::thread writer_thread([&m] { m.WriterLoop(); });
-  m.status->SetState(names::kStateSeeding);
-  if (a.eval) {
-    // Evaluation acts with the weights present when it starts, for every episode.
-    spdlog::info("actor {}: waiting for weights to evaluate", a.id);
-    while (!m.policy && !common::ShutdownRequested()) {
-      if (auto set = m.receiver->WaitNewest(std::chrono::seconds(1)))
-        m.ApplyWeights(std::move(set));
-    }
-    if (m.policy) m.status->SetState(names::kStateRunning);
-  }
-  int64_t eval_started = 0, eval_done = 0;
-  const auto start = std::chrono::steady_clock::now();
-  const int64_t start_steps = static_cast<int64_t>(m.env_steps.Value());
-  const auto steps_done = [&] {
-    return a.max_env_steps > 0 && static_cast<int64_t>(m.env_steps.Value()) >= a.max_env_steps;
+  // A failure of either thread stops the actor after it flushed what it could; Run() then reports
+  // it as one error (a thread's exception never ends the process unannounced).
+  std::string failure;
+  std::mutex failure_mu;
+  auto fail = [&](const std::string& what) {
+    std::lock_guard lock(failure_mu);
+    if (failure.empty()) failure = what;
   };
-  while (!common::ShutdownRequested() && !steps_done() && !(a.eval && eval_done >= a.episodes)) {
-    if (!a.eval) {
-      if (auto set = m.receiver->TakeNewest()) m.ApplyWeights(std::move(set));
+  auto failed = [&] {
+    std::lock_guard lock(failure_mu);
+    return !failure.empty();
+  };
+  std::thread writer_thread([&] {
+    try {
+      m.WriterLoop();
+    } catch (const std::exception& e) {
+      fail(std::string("publishing segments: ") + e.what());
+      m.queue.Close();
     }
-    for (size_t i = 0; i < m.slots.size() && !steps_done(); ++i) {
-      EnvSlot& slot = m.slots[i];
-      if (!slot.builder->in_episode()) {
-        if (a.eval && eval_started >= a.episodes) continue;
-        m.StartEpisode(slot, static_cast<uint32_t>(i));
-        eval_started += a.eval ? 1 : 0;
+  });
+  m.status->SetState(names::kStateSeeding);
+  try {
+    if (a.eval) {
+      // Evaluation acts with the weights present when it starts, for every episode.
+      spdlog::info("actor {}: waiting for weights to evaluate", a.id);
+      while (!m.policy && !common::ShutdownRequested()) {
+        if (auto set = m.receiver->WaitNewest(std::chrono::seconds(1)))
+          m.ApplyWeights(std::move(set));
       }
-      if (m.Step(slot, static_cast<uint32_t>(i)) && a.eval) ++eval_done;
+      if (m.policy) m.status->SetState(names::kStateRunning);
     }
-    if (a.max_steps_per_s > 0) {
-      // Pacing: wait (waking on shutdown) until the steps taken are due at the configured rate.
-      const auto due =
-          start +
-          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-              std::chrono::duration<double>(static_cast<double>(m.env_steps.Value() - start_steps) /
-                                            a.max_steps_per_s));
-      const auto now = std::chrono::steady_clock::now();
-      if (due > now) common::WaitForShutdown(due - now);
+    int64_t eval_started = 0, eval_done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const int64_t start_steps = static_cast<int64_t>(m.env_steps.Value());
+    const auto steps_done = [&] {
+      return a.max_env_steps > 0 && static_cast<int64_t>(m.env_steps.Value()) >= a.max_env_steps;
+    };
+    while (!common::ShutdownRequested() && !steps_done() && !(a.eval && eval_done >= a.episodes) &&
+           !failed()) {
+      if (!a.eval) {
+        if (auto set = m.receiver->TakeNewest()) m.ApplyWeights(std::move(set));
+      }
+      for (size_t i = 0; i < m.slots.size() && !steps_done(); ++i) {
+        EnvSlot& slot = m.slots[i];
+        if (!slot.builder->in_episode()) {
+          if (a.eval && eval_started >= a.episodes) continue;
+          m.StartEpisode(slot, static_cast<uint32_t>(i));
+          eval_started += a.eval ? 1 : 0;
+        }
+        if (m.Step(slot, static_cast<uint32_t>(i)) && a.eval) ++eval_done;
+      }
+      if (a.max_steps_per_s > 0) {
+        // Pacing: wait (waking on shutdown) until the steps taken are due at the configured rate.
+        const auto due =
+            start +
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                std::chrono::duration<double>(
+                    static_cast<double>(m.env_steps.Value() - start_steps) / a.max_steps_per_s));
+        const auto now = std::chrono::steady_clock::now();
+        if (due > now) common::WaitForShutdown(due - now);
+      }
     }
+  } catch (const std::exception& e) {
+    fail(std::string("stepping: ") + e.what());
   }
   m.status->SetState(names::kStateStopping);
   m.BeginFlush();
-  for (EnvSlot& slot : m.slots) {
-    slot.builder->EndEpisodeTruncated();
-    m.PushReady(slot);
+  try {
+    for (EnvSlot& slot : m.slots) {
+      slot.builder->EndEpisodeTruncated();
+      m.PushReady(slot);
+    }
+  } catch (const std::exception& e) {
+    fail(std::string("publishing the last segments: ") + e.what());
   }
   m.queue.Close();
   writer_thread.join();
+  if (failed()) {
+    m.status->Stop();
+    throw std::runtime_error(
+        fmt::format("actor {} stopped after {} env steps: {}", a.id, m.env_steps.Value(), failure));
+  }
   const int64_t left_ns = std::max<int64_t>(0, m.flush_deadline_ns.load() - SteadyNs());
   if (!m.writer.WaitForAcknowledgments(std::chrono::milliseconds(left_ns / 1'000'000))) {
     spdlog::warn("actor {}: not every segment was acknowledged within flush_timeout_s", a.id);

@@ -151,9 +151,17 @@ void WeightsReceiver::Loop() {
   std::vector<msg::PolicyWeights> batch;
   while (!stop_ && !common::ShutdownRequested()) {
     batch.clear();
-    reader_.Take(batch, std::chrono::milliseconds(200));
-    // Keep-last 1: normally one sample; Accept skips what is not newer than the newest accepted.
-    for (const auto& w : batch) Accept(w);
+    try {
+      reader_.Take(batch, std::chrono::milliseconds(200));
+      // Keep-last 1: normally one sample; Accept skips what is not newer than the newest
+      // accepted.
+      for (const auto& w : batch) Accept(w);
+    } catch (const std::exception& e) {
+      // Weights that cannot be taken or turned into policies are counted, and the actor acts on
+      // with what it has.
+      rejections_.Count(transport::RejectReason::kWrongShape,
+                        std::string("weights could not be applied: ") + e.what());
+    }
     std::vector<std::unique_ptr<PolicySet>> old;
     {
       std::lock_guard lock(mu_);

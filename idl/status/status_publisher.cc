@@ -181,13 +181,18 @@ void StatusPublisher::Loop() {
     const std::vector<float> returns(returns_.begin(), returns_.end());
     const uint64_t covers = requested_;
     lock.unlock();
-    if (options_.collect) options_.collect();
-    msg::ProcessStatus s = Build(state, version, returns, options_.clock());
-    if (!writer_.Write(s)) {
-      common::WarnOnce("status.write_blocked",
-                       "status: a monitor did not take a status in time; it was skipped");
+    // A status that cannot be built or written is skipped, never the end of the process.
+    try {
+      if (options_.collect) options_.collect();
+      msg::ProcessStatus s = Build(state, version, returns, options_.clock());
+      if (!writer_.Write(s)) {
+        common::WarnOnce("status.write_blocked",
+                         "status: a monitor did not take a status in time; it was skipped");
+      }
+      if (final) writer_.WaitForAcknowledgments(options_.stop_ack_timeout);
+    } catch (const std::exception& e) {
+      common::WarnOnce("status.failed", std::string("status: a status was skipped: ") + e.what());
     }
-    if (final) writer_.WaitForAcknowledgments(options_.stop_ack_timeout);
     lock.lock();
     ++published_;
     served_ = covers;

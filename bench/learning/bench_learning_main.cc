@@ -7,6 +7,8 @@
 // mean R_S per step of the training episodes, measured for both methods).
 //   flam-bench-learning --config bench/learning/cpu.yaml --tasks h1-stand-v0,h1-walk-v0
 //                       --seeds 1,2,3 --out bench-results/learning-cpu --jobs 2
+// --variant NAME:KEY=V[,KEY=V...] (repeatable) adds a method: plain TD-MPC2 with those overrides
+// (an ablation, e.g. value_0:value_coef=0), run in OUT/<task>/NAME/ and drawn beside the others.
 // --reference TASK=LABEL=FILE[#SELECTOR] (repeatable) draws a published curve on TASK's panel
 // (learning_curves.h ReadReference: TD-MPC2's results CSV, FLAM's summary CSV, Humanoid-Bench's
 // JSON logs), up to the steps the runs reached, and lists it in the summary.
@@ -47,7 +49,8 @@ using nlohmann::json;
 
 struct Method {
   std::string name;
-  std::string lambda;  // flam-train-local --lambda
+  std::string lambda;             // flam-train-local --lambda
+  std::vector<std::string> sets;  // a variant's own overrides (--variant)
 };
 const std::vector<Method> kMethods = {{"flam", "-1"}, {"tdmpc2", "0"}};
 
@@ -79,6 +82,7 @@ pid_t Start(const Run& run, const fs::path& exe, const std::string& config,
       "--set", "stab_metrics=true"};
   if (!config.empty()) args.insert(args.end(), {"--config", config});
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  for (const auto& s : run.method.sets) args.insert(args.end(), {"--set", s});
   if (fs::exists(run.dir / "checkpoint.pt")) args.emplace_back("--resume");
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
@@ -177,8 +181,11 @@ int main(int argc, char** argv) {
   int jobs = 2;
   int64_t eval_freq = 2000;
   bool analyze_only = false;
-  std::vector<std::string> references;
+  std::vector<std::string> references, variants;
   app.add_option("--tasks", tasks_text, "comma list of task ids");
+  app.add_option("--variant", variants,
+                 "NAME:KEY=V[,KEY=V...]: plain TD-MPC2 with these overrides, as one more method "
+                 "(repeatable)");
   app.add_option("--reference", references,
                  "TASK=LABEL=FILE[#SELECTOR]: a published curve drawn on TASK's panel "
                  "(repeatable)");
@@ -211,6 +218,17 @@ int main(int argc, char** argv) {
                                    [&](const Method& k) { return k.name == m; });
       if (it == kMethods.end()) throw common::ConfigError("--methods: unknown method '" + m + "'");
       methods.push_back(*it);
+    }
+    for (const auto& v : variants) {
+      const size_t colon = v.find(':');
+      const std::string name = v.substr(0, colon);
+      if (colon == std::string::npos || name.empty() || colon + 1 >= v.size() ||
+          name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+              std::string::npos) {
+        throw common::ConfigError("--variant '" + v +
+                                  "': expected NAME:KEY=V[,KEY=V...] with a plain NAME");
+      }
+      methods.push_back({name, "0", SplitList(v.substr(colon + 1))});
     }
     if (tasks.empty() || seeds.empty() || methods.empty()) {
       throw common::ConfigError("--tasks, --seeds and --methods must each name at least one");
@@ -269,7 +287,9 @@ int main(int argc, char** argv) {
                     {"complete", complete}};
     summary["machine"] = {{"cores", std::thread::hardware_concurrency()}};
     common::Figure fig(2, static_cast<int>(tasks.size()));
-    fig.set_title("FLAM vs TD-MPC2: evaluation return (mean, min-max over seeds) and R_S per step");
+    fig.set_title(
+        "Evaluation return (mean, min-max over seeds); below, R_S per step of the training episodes "
+        "(robot tasks)");
     for (size_t ti = 0; ti < tasks.size(); ++ti) {
       const std::string& task = tasks[ti];
       json tj = {{"success_bar", success_bar[task]}, {"methods", json::object()}};
@@ -350,11 +370,17 @@ int main(int argc, char** argv) {
                                {"r_s_per_step", MeanStd(rs_last)},
                                {"r_t_per_step", MeanStd(rt_last)}};
         tj["methods"][m.name] = mj;
-        const std::string label = m.name == "flam" ? "FLAM" : "TD-MPC2";
+        const std::string label =
+            m.name == "flam" ? "FLAM" : (m.name == "tdmpc2" ? "TD-MPC2" : "TD-MPC2, " + m.name);
         top.series.push_back({.label = label, .x = band.step, .y = band.mean});
         top.bands.push_back({.label = label, .x = band.step, .lo = band.min, .hi = band.max});
         bottom.series.push_back({.label = label, .x = rs_x, .y = rs_y});
       }
+      bool any_rs = false;
+      for (const auto& sr : bottom.series) {
+        for (double y : sr.y) any_rs |= std::isfinite(y);
+      }
+      if (!any_rs) bottom.title = "no R_S: " + task + " is not a robot task";
       double max_step = 0;
       for (const auto& sr : top.series) {
         for (double x : sr.x) max_step = std::max(max_step, x);
@@ -382,7 +408,9 @@ int main(int argc, char** argv) {
       for (const auto& b : top.bands) {
         for (double y : b.hi) data_max = std::max(data_max, y);
       }
-      if (success_bar[task] <= 3 * data_max) {
+      if (success_bar[task] <= 0) {
+        // No success bar (the DMC anchor): nothing to draw.
+      } else if (success_bar[task] <= 3 * data_max) {
         top.ref_lines.push_back({.label = "success", .y = success_bar[task]});
       } else {
         top.title = fmt::format("{} (success bar {:g}, off the scale)", task, success_bar[task]);

@@ -74,7 +74,10 @@ int main(int argc, char** argv) {
     learner::SimEnvAdapter env(sim::MakeEnv(cfg.task, options));
     learner::Trainer trainer(cfg, env);
     std::unique_ptr<learner::FlamEpisodeLabeler> labeler;
-    if (full.flam.lambda != 0 || full.flam.stab_metrics) {
+    if (full.flam.lambda == 0 && full.flam.stab_metrics && env.pose_dim() <= 0) {
+      // Measuring R_S needs a robot; plain TD-MPC2 on another task (the cart-pole anchor) runs on.
+      spdlog::info("{} has no robot pose: R_S is not measured", cfg.task);
+    } else if (full.flam.lambda != 0 || full.flam.stab_metrics) {
       labeler = std::make_unique<learner::FlamEpisodeLabeler>(full.flam, cfg.task, cfg.seed);
       trainer.set_labeler(labeler.get());
       const auto& p = labeler->params();

@@ -1,5 +1,5 @@
 # Learner tests. learner_tests are unit tests (a few seconds each); learner_learning_tests trains a
-# tiny TD-MPC2 on a MuJoCo cart-pole defined in the test (label slow, a few minutes on 2 cores).
+# tiny TD-MPC2 on DMC cart-pole swing-up (label slow, about 5 minutes on one core).
 # The torch-including test sources compile in about 20 s each; keep their number small.
 flam_test(learner_tests
   SOURCES
@@ -18,12 +18,13 @@ if(FLAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
   add_subdirectory(service)
 endif()
 
-if(FLAM_WITH_SIM)
+if(TARGET flam_learner_sim)
   flam_test(learner_learning_tests
     SOURCES learning_test.cc
-    DEPS flam_learner flam_common flam_mujoco
+    DEPS flam_learner_sim
     LABELS slow
     TIMEOUT 1200)
+  target_compile_definitions(learner_learning_tests PRIVATE FLAM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The adapter flam-train-local uses to train on the simulation library's tasks.

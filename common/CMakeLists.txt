@@ -1,7 +1,8 @@
-# flam_common: configuration, command line, logging, shutdown, data paths, CSV, PNG plots and
-# metrics. Every component depends on it.
+# flam_common: configuration, command line, logging, shutdown, data paths, atomic file writes, CSV,
+# PNG plots and metrics. Every component depends on it.
 flam_library(flam_common
   SOURCES
+    atomic_file.cc
     cli.cc
     config.cc
     csv.cc

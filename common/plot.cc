@@ -2,12 +2,9 @@
 
 #include <fmt/format.h>
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -15,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/atomic_file.h"
 #include "common/font.h"
 
 namespace flam::common {
@@ -731,42 +729,30 @@ RgbImage Render(const Figure& figure, int width, int height) {
 
 void SavePng(const Figure& figure, const std::filesystem::path& path, int width, int height) {
   const RgbImage image = Render(figure, width, height);
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string temp = (dir / fmt::format(".{}.XXXXXX", path.filename().string())).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    throw std::runtime_error(
-        fmt::format("plot: cannot write {}: creating a temporary file failed: {}", path.string(),
-                    std::strerror(errno)));
-  }
-  std::string error;
-  std::FILE* file = ::fdopen(fd, "wb");
-  if (file == nullptr) {
-    error = std::strerror(errno);
-    ::close(fd);
-  } else {
-    ::fchmod(fd, 0644);
-    png_image png{};
-    png.version = PNG_IMAGE_VERSION;
-    png.width = image.width;
-    png.height = image.height;
-    png.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_stdio(&png, file, 0, image.pixels.data(), 0, nullptr)) {
-      error = png.message;
-    } else if (std::fflush(file) != 0 || ::fsync(fd) != 0) {
-      error = std::strerror(errno);
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = image.width;
+  png.height = image.height;
+  png.format = PNG_FORMAT_RGB;
+  png_alloc_size_t size = 0;
+  // The first call sizes the encoded image, the second encodes it.
+  std::string bytes;
+  if (png_image_write_to_memory(&png, nullptr, &size, 0, image.pixels.data(), 0, nullptr)) {
+    bytes.resize(size);
+    if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.pixels.data(), 0, nullptr)) {
+      size = 0;
     }
-    png_image_free(&png);
-    if (std::fclose(file) != 0 && error.empty()) error = std::strerror(errno);
   }
-  std::error_code ec;
-  if (error.empty()) {
-    std::filesystem::rename(temp, path, ec);
-    if (ec) error = ec.message();
+  const std::string error = png.message;
+  png_image_free(&png);
+  if (size == 0) {
+    throw std::runtime_error(fmt::format("plot: cannot encode {}: {}", path.string(), error));
   }
-  if (!error.empty()) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error(fmt::format("plot: cannot write {}: {}", path.string(), error));
+  bytes.resize(size);
+  try {
+    WriteFileAtomically(path, bytes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("plot: ") + e.what());
   }
 }
 

@@ -36,7 +36,7 @@ class EnvError : public std::runtime_error {
 // What a task is, independent of any episode. Sizes come from the compiled model.
 struct EnvSpec {
   std::string id;             // e.g. "h1-walk-v0"
-  std::string robot;          // "h1", "h1hand", "cartpole"
+  std::string robot;          // "h1", "h1hand", "h1strong", ... or "dmc" (the cart-pole)
   std::string task;           // "walk", "swingup", ...
   int obs_dim = 0;            // floats per observation
   int action_dim = 0;         // = model nu; actions live in [-1, 1]
@@ -48,6 +48,10 @@ struct EnvSpec {
   std::vector<std::string> action_names;  // actuator names, in action order
   std::string model_source;               // the MJCF file compiled (built-in or the user's assets)
   std::vector<std::string> patches;       // asset patches applied at load (empty for built-in)
+
+  // Whether WriteRobotPose describes a humanoid (every H1 variant; not the DMC cart-pole), so that
+  // R_S can be computed for this task.
+  bool has_robot_pose() const { return robot != "dmc"; }
 };
 
 // The outcome of one Step (or of SetStateAndEvaluate). Views into Env-owned buffers.

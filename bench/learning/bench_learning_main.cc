@@ -52,7 +52,7 @@ struct Method {
   std::string lambda;             // flam-train-local --lambda
   std::vector<std::string> sets;  // a variant's own overrides (--variant)
 };
-const std::vector<Method> kMethods = {{"flam", "-1"}, {"tdmpc2", "0"}};
+const std::vector<Method> kMethods = {{"flam", "-1", {}}, {"tdmpc2", "0", {}}};
 
 struct Run {
   std::string task;
@@ -223,7 +223,8 @@ int main(int argc, char** argv) {
       const size_t colon = v.find(':');
       const std::string name = v.substr(0, colon);
       if (colon == std::string::npos || name.empty() || colon + 1 >= v.size() ||
-          name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+          name.find_first_not_of(
+              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
               std::string::npos) {
         throw common::ConfigError("--variant '" + v +
                                   "': expected NAME:KEY=V[,KEY=V...] with a plain NAME");
@@ -288,7 +289,8 @@ int main(int argc, char** argv) {
     summary["machine"] = {{"cores", std::thread::hardware_concurrency()}};
     common::Figure fig(2, static_cast<int>(tasks.size()));
     fig.set_title(
-        "Evaluation return (mean, min-max over seeds); below, R_S per step of the training episodes "
+        "Evaluation return (mean, min-max over seeds); below, R_S per step of the training "
+        "episodes "
         "(robot tasks)");
     for (size_t ti = 0; ti < tasks.size(); ++ti) {
       const std::string& task = tasks[ti];

@@ -20,7 +20,9 @@ class SimEnvAdapter : public Env {
   int max_episode_steps() const override { return env_->spec().max_episode_steps; }
   void Reset(uint64_t seed, std::span<float> obs) override;
   StepResult Step(std::span<const float> action, std::span<float> obs) override;
-  int pose_dim() const override { return msg::kRobotPoseDim; }
+  int pose_dim() const override {
+    return env_->spec().has_robot_pose() ? static_cast<int>(msg::kRobotPoseDim) : 0;
+  }
   void WritePose(std::span<float> pose) const override;
 
  private:

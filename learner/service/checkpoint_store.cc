@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/atomic_file.h"
 #include "common/checksum.h"
 #include "common/log.h"
 
@@ -57,10 +58,7 @@ void WriteManifest(const std::filesystem::path& dir) {
   const std::string text =
       body + "manifest " + Hex(common::Fnv1a64Of(body.data(), body.size())) + "\n";
   const auto path = dir / kCheckpointManifest;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  common::WriteFileAtomically(path, text);
 }
 
 }  // namespace

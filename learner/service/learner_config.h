@@ -33,6 +33,7 @@ struct LearnerSettings {
   double checkpoint_minutes = 1.5;
   int keep_checkpoints = 2;
   int checkpoint_retries = 3;  // consecutive failed periodic checkpoints before the learner stops
+  bool linger = false;         // after the budget: keep the final weights published until stopped
   double lambda = -1;          // < 0: train on the reward service's R; else Eq. 7 with this
   int obs_dim = 0;             // 0: from the task registry (needs the sim library)
   int action_dim = 0;
@@ -88,6 +89,9 @@ struct LearnerSettings {
             Range<double>{0.01, 1e6});
     v.Field("keep_checkpoints", keep_checkpoints, "newest checkpoints kept in run_dir",
             Range<int>{1, 1000});
+    v.Field("linger", linger,
+            "after the step budget and the final checkpoint, keep the final weights published "
+            "until the learner is stopped, for evaluation actors (deploy/flam run sets it)");
     v.Field("checkpoint_retries", checkpoint_retries,
             "failed periodic checkpoints in a row that are retried (the previous checkpoint is "
             "kept) before the learner stops with an error (0: stop at the first)",

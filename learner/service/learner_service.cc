@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/atomic_file.h"
 #include "common/log.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
@@ -316,20 +317,14 @@ uint32_t LearnerService::Impl::ReadPublishedVersion() const {
 
 void LearnerService::Impl::SavePublishedVersion(uint32_t published) const {
   const auto path = run_dir / kPublishedVersionFile;
-  const auto tmp = run_dir / (std::string(kPublishedVersionFile) + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << published << "\n";
-    if (!out.flush()) {
-      common::WarnOnce("learner.published_version",
-                       "cannot write " + tmp.string() +
-                           "; a resumed learner may reuse weights versions published after its "
-                           "checkpoint");
-      return;
-    }
+  try {
+    common::WriteFileAtomically(path, std::to_string(published) + "\n");
+  } catch (const std::exception& e) {
+    common::WarnOnce("learner.published_version",
+                     std::string(e.what()) +
+                         "; a resumed learner may reuse weights versions published after its "
+                         "checkpoint");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
 }
 
 void LearnerService::Impl::Checkpoint() {
@@ -734,6 +729,16 @@ LearnerStats LearnerService::Run() {
   guarded("the final acknowledgments",
           [&] { m.weights_writer.WaitForAcknowledgments(kFinalAckTimeout); });
   m.log->WriteCurve();
+  if (s.linger && !interrupted && !m.failed()) {
+    // The writer keeps the final version (transient-local): an evaluation actor started now gets
+    // exactly these weights.
+    spdlog::info(
+        "learner {}: budget spent; the final weights (version {}) stay published until "
+        "the learner is stopped",
+        s.id, m.version.load());
+    while (!common::WaitForShutdown(std::chrono::hours(1))) {
+    }
+  }
   LearnerStats stats = m.Snapshot();
   m.status->Stop();
   {

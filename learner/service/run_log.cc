@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "common/atomic_file.h"
 #include "common/log.h"
 #include "common/plot.h"
 
@@ -50,13 +51,7 @@ RunLog::RunLog(const std::filesystem::path& run_dir, bool append, int64_t keep_r
     const bool longer = static_cast<bool>(std::getline(in, line));
     in.close();
     if (longer) {
-      const auto tmp = csv_path.string() + ".tmp";
-      std::ofstream out(tmp, std::ios::trunc);
-      out << text;
-      out.flush();
-      if (!out) throw std::runtime_error("cannot rewrite " + csv_path.string());
-      out.close();
-      std::filesystem::rename(tmp, csv_path);
+      common::WriteFileAtomically(csv_path, text);
       spdlog::info("{}: kept the {} rows of the checkpoint; the episodes after it are logged again",
                    csv_path.string(), kept);
     }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
 #include "common/seed.h"
 #include "learner/tdmpc2/planner.h"
 #include "learner/tdmpc2/runtime.h"
@@ -335,18 +336,17 @@ struct Agent::Impl {
     ex["counters"] = extras.counters;
     ex["text"] = extras.text;
     ar.write("extras", c10::IValue(ex.dump()));
-    const std::filesystem::path tmp = path.string() + ".tmp";
+    // Serialized in memory, then written by common::WriteFileAtomically: libtorch's own file
+    // writer throws from its destructor when the disk is full, which ends the process.
+    std::ostringstream bytes;
     try {
-      ar.save_to(tmp.string());
-      std::filesystem::rename(tmp, path);
+      ar.save_to(bytes);
     } catch (const c10::Error& e) {
-      // Without libtorch's backtrace: one line names the file and the cause.
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      CheckpointError(path, std::string("cannot be written: ") + e.what_without_backtrace());
+      CheckpointError(path, std::string("cannot be serialized: ") + e.what_without_backtrace());
+    }
+    try {
+      common::WriteFileAtomically(path, bytes.view());
     } catch (const std::exception& e) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
       CheckpointError(path, std::string("cannot be written: ") + e.what());
     }
   }

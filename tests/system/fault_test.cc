@@ -224,8 +224,7 @@ TEST(FaultTest, TenKillsOfTheLearnerLoseNoStepAndLogNoEpisodeTwice) {
         4,
         [&](const Snapshot& s) { return s.Metric("learner", 0, "updates") > updates_before + 5; },
         kWait, &last);
-    ASSERT_TRUE(working.has_value()) << "kill " << kill << ": the learner did not work:\n"
-                                     << last;
+    ASSERT_TRUE(working.has_value()) << "kill " << kill << ": the learner did not work:\n" << last;
     std::this_thread::sleep_for(std::chrono::duration<double>(delay_s(rng)));
     updates_before = run.Top(4).Metric("learner", 0, "updates", updates_before);
     ASSERT_TRUE(run.Kill9("learner")) << "kill " << kill;

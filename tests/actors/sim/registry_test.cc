@@ -43,6 +43,12 @@ TEST(RegistryTest, HandRobotsRunOnTheBuiltInModelsWithoutAssets) {
   EXPECT_EQ(MakeEnv("h1strong-highbar_hard-v0")->spec().robot, "h1strong");
 }
 
+TEST(RegistryTest, OnlyHumanoidTasksHaveARobotPoseForTheStabilizingReward) {
+  EXPECT_TRUE(MakeEnv("h1-stand-v0")->spec().has_robot_pose());
+  EXPECT_TRUE(MakeEnv("h1hand-walk-v0")->spec().has_robot_pose());
+  EXPECT_FALSE(MakeEnv("dmc-cartpole-swingup-v0")->spec().has_robot_pose());
+}
+
 TEST(RegistryTest, AMissingAssetDirectoryIsAnErrorNotACrash) {
   EXPECT_THROW(MakeEnv("h1-walk-v0", {.assets_dir = "/nonexistent/assets"}), EnvError);
 }

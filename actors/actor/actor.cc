@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <thread>
@@ -124,6 +125,7 @@ struct Actor::Impl {
   double behind_since_s = -1;  // when the learner was first seen ahead of the applied version
   bool stale_logged = false;
   std::atomic<uint32_t> applied_version{0};
+  std::vector<double> eval_returns;  // --eval: the task return of every finished episode
 };
 
 Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Participant> p,
@@ -166,7 +168,7 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
     obs_dim = spec.obs_dim;
     action_dim = spec.action_dim;
     slot.builder = std::make_unique<SegmentBuilder>(SegmentSource{
-        a.id, static_cast<uint32_t>(i), cfg.run.task, obs_dim, action_dim, a.segment_steps});
+        a.id, static_cast<uint32_t>(i), cfg.run.task, obs_dim, action_dim, cfg.run.segment_steps});
     slot.random_actions.seed(
         common::DeriveSeed(cfg.run.seed, {kStreamRandomActions, a.id, static_cast<uint64_t>(i)}));
     slot.obs.resize(obs_dim);
@@ -176,7 +178,8 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
   episode_id_base = EpisodeIdBase(a.episode_id_base);
   learner::ConfigureRuntime(a.threads, 0);
   receiver = std::make_unique<WeightsReceiver>(
-      participant, WeightsTarget{cfg.run.task, obs_dim, action_dim, a.envs, a.id, cfg.run.seed});
+      participant, WeightsTarget{cfg.run.task, obs_dim, action_dim, a.envs, a.id, cfg.run.seed,
+                                 cfg.run.learner_id, a.max_version_jump});
   status::StatusOptions so;
   so.role = std::string(names::kRoleActor);
   so.process_id = a.id;
@@ -190,7 +193,7 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
   status = std::make_unique<status::StatusPublisher>(participant, registry, std::move(so));
   shutdown_callback = common::AddShutdownCallback([this] { BeginFlush(); });
   spdlog::info("actor {}: {} x {} (obs {}, action {}), segments of {} steps, acting {}{}", a.id,
-               a.envs, cfg.run.task, obs_dim, action_dim, a.segment_steps, a.acting,
+               a.envs, cfg.run.task, obs_dim, action_dim, cfg.run.segment_steps, a.acting,
                a.eval ? fmt::format(", evaluation of {} episodes", a.episodes) : "");
 }
 
@@ -339,6 +342,7 @@ bool Actor::Impl::Step(EnvSlot& slot, uint32_t env_index) {
   if (ended) {
     episodes.Add();
     status->AddReturn(static_cast<float>(slot.builder->episode_return()));
+    if (a.eval) eval_returns.push_back(slot.builder->episode_return());
     spdlog::debug("actor {} env {}: episode ended after {} steps, return {:.2f}", a.id, env_index,
                   slot.builder->episode_steps(), slot.builder->episode_return());
   }
@@ -464,13 +468,25 @@ ActorStats Actor::Run() {
   m.status->Stop();
   spdlog::info("actor {}: stopped after {} env steps, {} episodes, {} segments sent ({} dropped)",
                a.id, stats.env_steps, stats.episodes, stats.segments_sent, stats.segments_dropped);
+  if (a.eval && !m.eval_returns.empty()) {
+    double sum = 0, sq = 0;
+    for (double r : m.eval_returns) sum += r, sq += r * r;
+    const double n = static_cast<double>(m.eval_returns.size());
+    const double mean = sum / n;
+    const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
+    spdlog::info(
+        "actor {}: evaluation with weights version {}: mean task return {:.2f} +- {:.2f} "
+        "over {} episodes",
+        a.id, stats.weights_version, mean, sd, m.eval_returns.size());
+  }
   return stats;
 }
 
 int RunActorProcess(const ActorProcessConfig& config, int metrics_port,
                     const std::string& metrics_bind) {
   common::MetricsRegistry registry;
-  auto participant = transport::Participant::Create(config.transport);
+  auto participant =
+      transport::Participant::Create(transport::ForRun(config.transport, config.run.segment_steps));
   Actor actor(config, participant, registry);
   std::unique_ptr<common::MetricsServer> server;
   if (metrics_port >= 0) {

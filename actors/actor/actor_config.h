@@ -15,7 +15,6 @@ struct ActorSettings {
   uint32_t id = 0;               // --actor-id; unique per run
   int envs = 1;                  // environments stepped in turn by the one stepping thread
   std::string acting = "prior";  // policy prior (cheap) or MPPI planning (~0.4 s/step at 5M)
-  int segment_steps = 145;       // l_s: transitions per segment (DESIGN.md)
   int queue_segments = 16;       // bounded queue between the stepping loop and the writer thread
   int threads = 1;               // torch threads for acting (many actors share a host's cores)
   std::string assets_dir;        // Humanoid-Bench assets; "": the built-in models
@@ -29,6 +28,7 @@ struct ActorSettings {
   int status_period_ms = 1000;
   int recent_returns = 20;
   double stale_weights_s = 30;  // behind the learner's newest weights this long: logged, flagged
+  uint32_t max_version_jump = 100'000;  // newer weights this far ahead of the applied are refused
 
   template <class V>
   void Visit(V& v) {
@@ -36,8 +36,6 @@ struct ActorSettings {
     v.Field("id", id, "actor id (unique per run; --actor-id)");
     v.Field("envs", envs, "environments run by this actor", Range<int>{1, 256});
     v.Choice("acting", acting, "how actions are chosen once weights arrive", {"prior", "mppi"});
-    v.Field("segment_steps", segment_steps, "transitions per published segment (l_s)",
-            Range<int>{1, static_cast<int>(msg::kMaxSegmentSteps)});
     v.Field("queue_segments", queue_segments, "segments queued for the writer thread at most",
             Range<int>{1, 4096});
     v.Field("threads", threads, "torch threads used for acting", Range<int>{1, 1024});
@@ -70,6 +68,10 @@ struct ActorSettings {
             "seconds an actor may act with weights older than the newest the learner published "
             "(its status) before it logs it and flags weights_stale",
             Range<double>{0.1, 1e9});
+    v.Field("max_version_jump", max_version_jump,
+            "weights more than this many versions ahead of the applied ones are refused as forged "
+            "(a real learner publishes one version per few dozen updates)",
+            Range<uint32_t>{1, 4'000'000'000u});
   }
 };
 

@@ -21,6 +21,12 @@ transport::Rejection Reject(transport::RejectReason reason, std::string detail) 
 
 std::optional<transport::Rejection> CheckWeightsFit(const msg::PolicyWeights& w,
                                                     const WeightsTarget& t) {
+  if (w.learner_id() != t.learner_id) {
+    return Reject(transport::RejectReason::kForeignWriter,
+                  fmt::format("weights version {} from learner id {}; this run's learner is {} "
+                              "(run.learner_id)",
+                              w.header().policy_version(), w.learner_id(), t.learner_id));
+  }
   const std::string task = w.header().task_id().to_string();
   if (task != t.task_id) {
     return Reject(transport::RejectReason::kUnknownTask,
@@ -123,9 +129,19 @@ transport::RejectionCounts WeightsReceiver::Rejections() const {
 
 void WeightsReceiver::Accept(const msg::PolicyWeights& w) {
   const uint32_t version = w.header().policy_version();
-  if (version <= newest_.load()) return;  // a re-delivery of what this actor already has
+  if (version <= newest_.load() && w.learner_id() == target_.learner_id) {
+    return;  // a re-delivery of what this actor already has
+  }
   if (auto rejection = CheckWeightsFit(w, target_)) {
     rejections_.Count(rejection->reason, rejection->detail);
+    return;
+  }
+  const uint32_t newest = newest_.load();
+  if (newest > 0 && version - newest > target_.max_version_jump) {
+    rejections_.Count(transport::RejectReason::kOutOfRange,
+                      fmt::format("weights version {} is {} versions ahead of the applied {} "
+                                  "(actor.max_version_jump {})",
+                                  version, version - newest, newest, target_.max_version_jump));
     return;
   }
   std::unique_ptr<PolicySet> set;

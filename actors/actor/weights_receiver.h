@@ -38,10 +38,16 @@ struct WeightsTarget {
   int envs = 1;
   uint32_t actor_id = 0;
   uint64_t run_seed = 0;
+  uint32_t learner_id = 0;  // the run's learner (run.learner_id): weights from others are foreign
+  // Once weights are applied, a newer version more than this far ahead is refused (a real learner
+  // publishes one version per few dozen updates; a forged far-future version would otherwise
+  // shadow every real one, since only newer versions are taken).
+  uint32_t max_version_jump = 100'000;
 };
 
-// Why `weights` cannot drive `target`'s environments (kUnknownTask: another task; kWrongShape:
-// model dims or tensor sizes that do not match), or nullopt when they fit. Does not build the
+// Why `weights` cannot drive `target`'s environments (kForeignWriter: not the run's learner;
+// kUnknownTask: another task; kWrongShape: model dims or tensor sizes that do not match), or
+// nullopt when they fit. Does not build the
 // networks; BuildPolicySet checks the tensor shapes against the spec.
 std::optional<transport::Rejection> CheckWeightsFit(const msg::PolicyWeights& weights,
                                                     const WeightsTarget& target);

@@ -157,7 +157,7 @@ size_t Reader<T>::Take(std::vector<T>& out, std::chrono::milliseconds timeout, s
     impl_->TakeAvailable(out, max_samples);
     size_t kept = first;
     for (size_t i = first; i < out.size(); ++i) {
-      if (auto rejection = Validate(out[i])) {
+      if (auto rejection = Validate(out[i], participant_->config().limits)) {
         rejections_.Count(rejection->reason, rejection->detail);
         continue;
       }

@@ -63,6 +63,9 @@ struct TransportConfig {
   // actors blocked for 10-20 s by a reward service that was killed.
   int lease_ms = 6000;
   int announce_ms = 2000;
+  // What every reader accepts beyond the schema (validation.h); limits.segment_steps is the run's
+  // l_s, copied in by each process (ForRun).
+  SampleLimits limits;
 
   template <class V>
   void Visit(V& v) {
@@ -87,8 +90,16 @@ struct TransportConfig {
     v.Field("announce_ms", announce_ms,
             "participant announcement period (ms); must be below lease_ms",
             common::Range<int>{100, 600'000});
+    v.Section("limits", limits);
   }
 };
+
+// `config` with the run's l_s (run.segment_steps) as the readers' bound: what each process passes
+// to Participant::Create.
+inline TransportConfig ForRun(TransportConfig config, int segment_steps) {
+  config.limits.segment_steps = static_cast<uint32_t>(segment_steps);
+  return config;
+}
 
 namespace detail {
 class ParticipantImpl;

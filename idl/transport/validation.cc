@@ -2,19 +2,21 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <span>
 
+#include "common/flam_reward.h"
 #include "common/log.h"
 
 namespace flam::transport {
 namespace {
 
 constexpr std::array<std::string_view, static_cast<size_t>(RejectReason::kCount)> kReasonNames = {
-    "format_version", "size_mismatch", "non_finite",  "out_of_range",
-    "bad_field",      "unknown_task",  "wrong_shape", "duplicate",
+    "format_version", "size_mismatch", "non_finite", "out_of_range",   "bad_field",
+    "unknown_task",   "wrong_shape",   "duplicate",  "foreign_writer", "inconsistent",
 };
 
 Rejection Reject(RejectReason reason, std::string detail) { return {reason, std::move(detail)}; }
@@ -50,6 +52,19 @@ std::optional<Rejection> CheckFinite(std::string_view field, std::span<const flo
 std::optional<Rejection> CheckFinite(std::string_view field, float value) {
   if (std::isfinite(value)) return std::nullopt;
   return Reject(RejectReason::kNonFinite, fmt::format("{} is {} (must be finite)", field, value));
+}
+
+// Runs after CheckFinite: every value is finite, so one pass over |v| finds the largest.
+std::optional<Rejection> CheckMagnitude(std::string_view field, std::span<const float> values,
+                                        double limit, std::string_view key) {
+  float largest = 0;
+  for (float v : values) largest = std::max(largest, std::fabs(v));
+  if (largest <= limit) return std::nullopt;
+  size_t i = 0;
+  while (std::fabs(values[i]) != largest) ++i;
+  return Reject(RejectReason::kOutOfRange,
+                fmt::format("{}[{}] is {:g}, beyond transport.limits.{} = {:g}", field, i,
+                            values[i], key, limit));
 }
 
 std::optional<Rejection> CheckLength(std::string_view field, size_t actual, uint64_t expected,
@@ -97,8 +112,16 @@ std::optional<Rejection> CheckEpisodeEnd(bool last_in_episode, bool terminated, 
 }
 
 // Shared by TrajectorySegment and LabelledSegment: the step, observation and action dimensions.
-std::optional<Rejection> CheckStepDims(uint32_t n_steps, uint32_t obs_dim, uint32_t action_dim) {
-  if (auto r = CheckBound("n_steps", n_steps, 1, msg::kMaxSegmentSteps)) return r;
+std::optional<Rejection> CheckStepDims(uint32_t n_steps, uint32_t obs_dim, uint32_t action_dim,
+                                       const SampleLimits& limits) {
+  const uint32_t max_steps = std::min(limits.segment_steps, msg::kMaxSegmentSteps);
+  if (n_steps > max_steps && n_steps <= msg::kMaxSegmentSteps) {
+    return Reject(RejectReason::kSizeMismatch,
+                  fmt::format("n_steps is {}, but this run's segments have at most {} "
+                              "(run.segment_steps, l_s)",
+                              n_steps, max_steps));
+  }
+  if (auto r = CheckBound("n_steps", n_steps, 1, max_steps)) return r;
   if (auto r = CheckBound("obs_dim", obs_dim, 1, msg::kMaxObsDim)) return r;
   if (auto r = CheckBound("action_dim", action_dim, 1, msg::kMaxActionDim)) return r;
   return std::nullopt;
@@ -111,8 +134,8 @@ std::span<const float> Span(const Seq& seq) {
 
 // What segments and labelled segments share: the transitions o_t, a_t, R_T(t) of one episode piece.
 template <class S>
-std::optional<Rejection> CheckTransitions(const S& s) {
-  if (auto r = CheckStepDims(s.n_steps(), s.obs_dim(), s.action_dim())) return r;
+std::optional<Rejection> CheckTransitions(const S& s, const SampleLimits& limits) {
+  if (auto r = CheckStepDims(s.n_steps(), s.obs_dim(), s.action_dim(), limits)) return r;
   const uint64_t n = s.n_steps();
   if (auto r = CheckLength("obs", s.obs().size(), (n + 1) * s.obs_dim(), "(n_steps + 1) x obs_dim"))
     return r;
@@ -123,6 +146,10 @@ std::optional<Rejection> CheckTransitions(const S& s) {
   if (auto r = CheckFinite("action", Span(s.action()))) return r;
   if (auto r = CheckFinite("task_reward", Span(s.task_reward()))) return r;
   if (auto r = CheckActions(Span(s.action()))) return r;
+  if (auto r = CheckMagnitude("obs", Span(s.obs()), limits.max_abs_obs, "max_abs_obs")) return r;
+  if (auto r = CheckMagnitude("task_reward", Span(s.task_reward()), limits.max_abs_reward,
+                              "max_abs_reward"))
+    return r;
   return CheckEpisodeEnd(s.last_in_episode(), s.terminated(), s.truncated());
 }
 
@@ -158,9 +185,9 @@ RejectionCounts RejectionCounter::Snapshot() const {
   return snapshot;
 }
 
-std::optional<Rejection> Validate(const msg::TrajectorySegment& s) {
+std::optional<Rejection> Validate(const msg::TrajectorySegment& s, const SampleLimits& limits) {
   if (auto r = CheckHeader(s.header(), /*needs_task=*/true)) return r;
-  if (auto r = CheckTransitions(s)) return r;
+  if (auto r = CheckTransitions(s, limits)) return r;
   if (s.pose_dim() != msg::kRobotPoseDim) {
     return Reject(RejectReason::kSizeMismatch,
                   fmt::format("pose_dim is {}, the pose layout has {} (idl/robot_pose.h)",
@@ -169,12 +196,13 @@ std::optional<Rejection> Validate(const msg::TrajectorySegment& s) {
   if (auto r = CheckLength("pose", s.pose().size(), (uint64_t{s.n_steps()} + 1) * s.pose_dim(),
                            "(n_steps + 1) x pose_dim"))
     return r;
-  return CheckFinite("pose", Span(s.pose()));
+  if (auto r = CheckFinite("pose", Span(s.pose()))) return r;
+  return CheckMagnitude("pose", Span(s.pose()), limits.max_abs_obs, "max_abs_obs");
 }
 
-std::optional<Rejection> Validate(const msg::LabelledSegment& s) {
+std::optional<Rejection> Validate(const msg::LabelledSegment& s, const SampleLimits& limits) {
   if (auto r = CheckHeader(s.header(), /*needs_task=*/true)) return r;
-  if (auto r = CheckTransitions(s)) return r;
+  if (auto r = CheckTransitions(s, limits)) return r;
   const uint64_t n = s.n_steps();
   if (auto r = CheckLength("stab_reward", s.stab_reward().size(), n, "n_steps")) return r;
   if (auto r = CheckLength("reward", s.reward().size(), n, "n_steps")) return r;
@@ -192,10 +220,27 @@ std::optional<Rejection> Validate(const msg::LabelledSegment& s) {
   if (s.prior_version().size() == 0) {
     return Reject(RejectReason::kBadField, "prior_version is empty");
   }
+  if (auto r = CheckMagnitude("stab_reward", Span(s.stab_reward()), limits.max_abs_reward,
+                              "max_abs_reward"))
+    return r;
+  if (auto r = CheckMagnitude("reward", Span(s.reward()), limits.max_abs_reward, "max_abs_reward"))
+    return r;
+  // R must be Eq. 7 of the sample's own fields (computed in double, stored as float: a few ulps).
+  for (uint64_t t = 0; t < n; ++t) {
+    const double expected = common::FlamReward(s.task_reward()[t], s.stab_reward()[t], s.lambda(),
+                                               s.expected_return(), s.max_episode_length());
+    if (std::fabs(s.reward()[t] - expected) > 1e-4 * (1.0 + std::fabs(expected))) {
+      return Reject(RejectReason::kInconsistent,
+                    fmt::format("reward[{}] is {:g}, but Eq. 7 of the sample's own fields gives "
+                                "{:g} (R_T {:g} + lambda {:g} * q {:g} / l_e {:g} * R_S {:g})",
+                                t, s.reward()[t], expected, s.task_reward()[t], s.lambda(),
+                                s.expected_return(), s.max_episode_length(), s.stab_reward()[t]));
+    }
+  }
   return std::nullopt;
 }
 
-std::optional<Rejection> Validate(const msg::PolicyWeights& s) {
+std::optional<Rejection> Validate(const msg::PolicyWeights& s, const SampleLimits& limits) {
   if (auto r = CheckHeader(s.header(), /*needs_task=*/true)) return r;
   if (s.header().policy_version() == 0) {
     return Reject(RejectReason::kBadField,
@@ -209,6 +254,8 @@ std::optional<Rejection> Validate(const msg::PolicyWeights& s) {
   for (uint32_t n : s.tensor_numel()) numel += n;
   if (auto r = CheckLength("data", s.data().size(), numel, "sum of tensor_numel")) return r;
   if (auto r = CheckFinite("data", Span(s.data()))) return r;
+  if (auto r = CheckMagnitude("data", Span(s.data()), limits.max_abs_weight, "max_abs_weight"))
+    return r;
   const auto spec = nlohmann::json::parse(s.model_spec(), nullptr, /*allow_exceptions=*/false);
   if (!spec.is_object()) {
     return Reject(RejectReason::kBadField,
@@ -217,7 +264,7 @@ std::optional<Rejection> Validate(const msg::PolicyWeights& s) {
   return std::nullopt;
 }
 
-std::optional<Rejection> Validate(const msg::ProcessStatus& s) {
+std::optional<Rejection> Validate(const msg::ProcessStatus& s, const SampleLimits& /*limits*/) {
   if (auto r = CheckHeader(s.header(), /*needs_task=*/false)) return r;
   const std::string_view role = s.role().c_str();
   if (role != "actor" && role != "learner" && role != "reward" && role != "launcher") {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/config.h"
 #include "idl/messages.h"
 
 namespace flam::transport {
@@ -24,6 +25,10 @@ enum class RejectReason : int {
   kUnknownTask,        // application: task id this process does not serve
   kWrongShape,         // application: weights that do not fit the model
   kDuplicate,          // application: a segment already ingested
+  kForeignWriter,      // application: a writer that is not a member of the run (weights from
+                       // another learner id)
+  kInconsistent,       // fields that contradict each other (a labelled R that is not Eq. 7 of
+                       // the sample's own R_T, R_S, lambda, q and l_e)
   kCount
 };
 
@@ -53,10 +58,41 @@ struct Rejection {
   std::string detail;  // names the field and the offending values
 };
 
-// Each returns the first problem found, or nullopt when the sample is well-formed.
-std::optional<Rejection> Validate(const msg::TrajectorySegment& sample);
-std::optional<Rejection> Validate(const msg::LabelledSegment& sample);
-std::optional<Rejection> Validate(const msg::PolicyWeights& sample);
-std::optional<Rejection> Validate(const msg::ProcessStatus& sample);
+// What a sample may hold beyond its schema: bounds on magnitudes (config section
+// transport.limits; the defaults are orders of magnitude above any real value, so that only a
+// forged sample meets them) and l_s. A finite but huge observation would otherwise reach the
+// learner's networks; a segment longer than l_s is not one an actor of this run cut.
+struct SampleLimits {
+  double max_abs_obs = 1e6;     // observations and robot poses (real H1 values stay below 1e3)
+  double max_abs_reward = 1e6;  // R_T, R_S and R per step (Humanoid-Bench rewards are <= ~10)
+  double max_abs_weight = 1e6;  // every weight of PolicyWeights
+  // l_s, the run's run.segment_steps: each process copies it here before it creates its
+  // participant (not a key of this section, so that l_s has one owner).
+  uint32_t segment_steps = msg::kMaxSegmentSteps;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("max_abs_obs", max_abs_obs,
+            "largest |value| accepted in an observation or robot pose; larger samples are "
+            "rejected (out_of_range)",
+            common::Range<double>{1, 1e30});
+    v.Field("max_abs_reward", max_abs_reward,
+            "largest |value| accepted in a task, stabilizing or training reward",
+            common::Range<double>{1, 1e30});
+    v.Field("max_abs_weight", max_abs_weight, "largest |value| accepted in published weights",
+            common::Range<double>{1, 1e30});
+  }
+};
+
+// Each returns the first problem found, or nullopt when the sample is well-formed and within
+// `limits`.
+std::optional<Rejection> Validate(const msg::TrajectorySegment& sample,
+                                  const SampleLimits& limits = {});
+std::optional<Rejection> Validate(const msg::LabelledSegment& sample,
+                                  const SampleLimits& limits = {});
+std::optional<Rejection> Validate(const msg::PolicyWeights& sample,
+                                  const SampleLimits& limits = {});
+std::optional<Rejection> Validate(const msg::ProcessStatus& sample,
+                                  const SampleLimits& limits = {});
 
 }  // namespace flam::transport

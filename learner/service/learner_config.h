@@ -20,7 +20,6 @@ namespace flam::learner {
 
 struct LearnerSettings {
   TdMpc2Config agent = MainJobAgent();
-  uint32_t id = 0;            // PolicyWeights.learner_id / status process id
   int64_t steps = 8'000;      // env steps to ingest, then finish (0: run until stopped)
   double update_ratio = 1.0;  // updates per ingested env step (paper, Alg. 1 step d)
   int64_t seed_steps = 0;     // 0: max(1000, 5 * episode length), as the reference
@@ -67,7 +66,6 @@ struct LearnerSettings {
   void Visit(V& v) {
     using common::Range;
     agent.Visit(v);
-    v.Field("id", id, "learner id (PolicyWeights.learner_id)");
     v.Field("steps", steps, "env steps to ingest before finishing (0: run until stopped)",
             Range<int64_t>{0, int64_t{1} << 50});
     v.Field("update_ratio", update_ratio, "updates per ingested env step",

@@ -229,12 +229,12 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
   spdlog::info(
       "learner {}: task {} (obs {}, action {}, episode {}), {} parameters, {}; seed steps {}, "
       "{} updates per env step, budget {} env steps; run dir {}",
-      s.id, cfg.run.task, dims.obs_dim, dims.action_dim, dims.episode_length,
+      cfg.run.learner_id, cfg.run.task, dims.obs_dim, dims.action_dim, dims.episode_length,
       agent->num_parameters(), runtime.Describe(), schedule.seed_steps(), schedule.ratio(), s.steps,
       run_dir.string());
   status::StatusOptions so;
   so.role = std::string(names::kRoleLearner);
-  so.process_id = s.id;
+  so.process_id = cfg.run.learner_id;
   so.task_id = cfg.run.task;
   so.run_seed = cfg.run.seed;
   so.period = std::chrono::milliseconds(s.status_period_ms);
@@ -558,7 +558,7 @@ void LearnerService::Impl::WeightsLoop() {
       p = std::move(pending);
     }
     msg::PolicyWeights w;
-    w.learner_id(s.id);
+    w.learner_id(cfg.run.learner_id);
     w.header().policy_version(p->version);
     w.header().seed(cfg.run.seed);
     w.header().task_id(cfg.run.task);
@@ -735,7 +735,7 @@ LearnerStats LearnerService::Run() {
     spdlog::info(
         "learner {}: budget spent; the final weights (version {}) stay published until "
         "the learner is stopped",
-        s.id, m.version.load());
+        m.cfg.run.learner_id, m.version.load());
     while (!common::WaitForShutdown(std::chrono::hours(1))) {
     }
   }
@@ -745,15 +745,15 @@ LearnerStats LearnerService::Run() {
     std::lock_guard lock(m.failure_mu);
     if (!m.failure.empty()) {
       throw std::runtime_error(fmt::format("learner {} stopped after {} updates, {} env steps: {}",
-                                           s.id, stats.updates, stats.env_steps_ingested,
-                                           m.failure));
+                                           m.cfg.run.learner_id, stats.updates,
+                                           stats.env_steps_ingested, m.failure));
     }
   }
   spdlog::info(
       "learner {}: {} after {} updates, {} env steps ingested, weights version {}, {} "
       "episodes",
-      s.id, interrupted ? "stopped" : "budget spent", stats.updates, stats.env_steps_ingested,
-      stats.weights_version, stats.episodes);
+      m.cfg.run.learner_id, interrupted ? "stopped" : "budget spent", stats.updates,
+      stats.env_steps_ingested, stats.weights_version, stats.episodes);
   spdlog::info("training episodes acted with learned weights: {}; with random actions: {}",
                m.policy_acted.Describe(), m.random_acted.Describe());
   return stats;
@@ -763,7 +763,8 @@ int RunLearnerProcess(const LearnerProcessConfig& config, int metrics_port,
                       const std::string& metrics_bind) {
   InstallPlotSignal();
   common::MetricsRegistry registry;
-  auto participant = transport::Participant::Create(config.transport);
+  auto participant =
+      transport::Participant::Create(transport::ForRun(config.transport, config.run.segment_steps));
   LearnerService learner(config, participant, registry);
   std::unique_ptr<common::MetricsServer> server;
   if (metrics_port >= 0) {

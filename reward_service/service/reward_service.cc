@@ -385,7 +385,8 @@ int RunRewardService(const RewardProcessConfig& config, int metrics_port,
                      const std::string& metrics_bind) {
   SetTorchThreads(1);
   common::MetricsRegistry registry;
-  auto participant = transport::Participant::Create(config.transport);
+  auto participant =
+      transport::Participant::Create(transport::ForRun(config.transport, config.run.segment_steps));
   Service svc(config, participant, registry);
   spdlog::info("prior {} ({} parameters, {} DDIM steps); shard {}/{}; {} worker(s)", svc.version,
                svc.priors.front()->parameter_count(), svc.priors.front()->sample_steps(),

@@ -61,8 +61,10 @@ msg::TrajectorySegment MakeSegment(uint32_t actor_id, uint32_t segment_index, ui
   return s;
 }
 
-msg::LabelledSegment MakeLabelled(uint32_t actor_id, uint32_t segment_index, uint32_t n_steps) {
-  const msg::TrajectorySegment seg = MakeSegment(actor_id, segment_index, n_steps, 6, 3);
+msg::LabelledSegment MakeLabelled(uint32_t actor_id, uint32_t segment_index, uint32_t n_steps,
+                                  uint32_t obs_dim, uint32_t action_dim) {
+  const msg::TrajectorySegment seg =
+      MakeSegment(actor_id, segment_index, n_steps, obs_dim, action_dim);
   msg::LabelledSegment l;
   l.actor_id(actor_id);
   l.header(seg.header());

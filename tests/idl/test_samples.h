@@ -25,7 +25,8 @@ msg::TrajectorySegment MakeSegment(uint32_t actor_id, uint32_t segment_index,
                                    uint32_t n_steps = kSegmentSteps,
                                    uint32_t obs_dim = kSegmentObsDim,
                                    uint32_t action_dim = kSegmentActionDim);
-msg::LabelledSegment MakeLabelled(uint32_t actor_id, uint32_t segment_index, uint32_t n_steps = 4);
+msg::LabelledSegment MakeLabelled(uint32_t actor_id, uint32_t segment_index, uint32_t n_steps = 4,
+                                  uint32_t obs_dim = 6, uint32_t action_dim = 3);
 // Weights `version` with `n_floats` values split into two tensors.
 msg::PolicyWeights MakeWeights(uint32_t version, size_t n_floats);
 msg::ProcessStatus MakeStatus(uint32_t process_id);

@@ -194,6 +194,69 @@ TEST(ValidationTest, WeightsMustAddUpToTheirTensorSizes) {
   EXPECT_EQ(ReasonOf(empty), RejectReason::kCount);
 }
 
+// A hostile writer's well-formed, finite samples: values no real run produces.
+TEST(ValidationTest, HugeFiniteValuesAreRejectedBeyondTheConfiguredLimits) {
+  const SampleLimits limits;  // 1e6 each
+  auto obs = MakeSegment(1, 0);
+  obs.obs()[3] = 1e30f;
+  ASSERT_TRUE(Validate(obs, limits).has_value());
+  EXPECT_EQ(Validate(obs, limits)->reason, RejectReason::kOutOfRange);
+  EXPECT_EQ(Validate(obs, limits)->detail,
+            "obs[3] is 1e+30, beyond transport.limits.max_abs_obs = 1e+06");
+  auto pose = MakeSegment(1, 0);
+  pose.pose()[0] = -2e6f;
+  EXPECT_EQ(ReasonOf(pose), RejectReason::kOutOfRange);
+  auto task_reward = MakeSegment(1, 0);
+  task_reward.task_reward()[0] = 1e7f;
+  EXPECT_EQ(ReasonOf(task_reward), RejectReason::kOutOfRange);
+  auto labelled = MakeLabelled(1, 0);
+  labelled.obs()[0] = 1e30f;
+  EXPECT_EQ(ReasonOf(labelled), RejectReason::kOutOfRange);
+  auto weights = MakeWeights(1, 10);
+  weights.data()[4] = -1e30f;
+  EXPECT_EQ(ReasonOf(weights), RejectReason::kOutOfRange);
+  // The limits are configuration: a run that needs larger values raises them.
+  SampleLimits loose;
+  loose.max_abs_obs = 1e31;
+  EXPECT_FALSE(Validate(obs, loose).has_value());
+  // Values at the limit pass.
+  auto edge = MakeSegment(1, 0);
+  edge.obs()[0] = 1e6f;
+  EXPECT_EQ(ReasonOf(edge), RejectReason::kCount);
+}
+
+TEST(ValidationTest, SegmentsLongerThanTheRunsLsAreRejected) {
+  SampleLimits limits;
+  limits.segment_steps = 145;  // l_s of the run (run.segment_steps)
+  EXPECT_FALSE(Validate(MakeSegment(1, 0, 145), limits).has_value());
+  const auto long_segment = Validate(MakeSegment(1, 0, 146), limits);
+  ASSERT_TRUE(long_segment.has_value());
+  EXPECT_EQ(long_segment->reason, RejectReason::kSizeMismatch);
+  EXPECT_EQ(long_segment->detail,
+            "n_steps is 146, but this run's segments have at most 145 (run.segment_steps, l_s)");
+  EXPECT_TRUE(Validate(MakeLabelled(1, 0, 1000), limits).has_value());
+  EXPECT_FALSE(Validate(MakeLabelled(1, 0, 145), limits).has_value());
+}
+
+TEST(ValidationTest, ALabelledRewardMustBeEq7OfTheSamplesOwnFields) {
+  auto forged = MakeLabelled(1, 0);
+  forged.reward()[2] = 100.0f;  // R = 100 whatever R_T and R_S say
+  const auto r = Validate(forged);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->reason, RejectReason::kInconsistent);
+  EXPECT_NE(r->detail.find("reward[2] is 100, but Eq. 7 of the sample's own fields gives"),
+            std::string::npos)
+      << r->detail;
+  // A changed lambda without the matching R is just as inconsistent.
+  auto lambda = MakeLabelled(1, 0);
+  lambda.lambda(1.0f);
+  EXPECT_EQ(ReasonOf(lambda), RejectReason::kInconsistent);
+  // Float rounding of R (computed in double by the reward service) is not an inconsistency.
+  auto rounded = MakeLabelled(1, 0);
+  rounded.reward()[3] = std::nextafter(rounded.reward()[3], 1e9f);
+  EXPECT_EQ(ReasonOf(rounded), RejectReason::kCount);
+}
+
 TEST(ValidationTest, StatusListsAreBounded) {
   auto metrics = MakeStatus(1);
   metrics.metrics().resize(msg::kMaxStatusMetrics + 1, metrics.metrics()[0]);
@@ -212,6 +275,8 @@ TEST(RejectionCounterTest, ReasonNamesAreStableSnakeCase) {
   EXPECT_EQ(ReasonName(RejectReason::kUnknownTask), "unknown_task");
   EXPECT_EQ(ReasonName(RejectReason::kWrongShape), "wrong_shape");
   EXPECT_EQ(ReasonName(RejectReason::kDuplicate), "duplicate");
+  EXPECT_EQ(ReasonName(RejectReason::kForeignWriter), "foreign_writer");
+  EXPECT_EQ(ReasonName(RejectReason::kInconsistent), "inconsistent");
 }
 
 TEST(RejectionCounterTest, CountsEveryRejectionButLogsEachReasonOnce) {

@@ -3,8 +3,12 @@
 //  1. end to end: segments reach the reward service, labelled segments reach the learner, updates
 //     run, every actor's weights version rises, and flam-top reports all four processes;
 //  2. bad input: a foreign process publishes garbage segments, a segment of an unknown task and
-//     weights of the wrong shape; each is rejected, counted under its reason, visible in
-//     `flam-top --once --json`, and the run goes on;
+//     weights of the wrong shape, and then what a hostile member could write: finite but huge
+//     observations (to the reward service and straight to the learner), a segment longer than l_s,
+//     labelled rewards that are not Eq. 7 of their own fields, weights from a learner id nobody
+//     started and a far-future version under the run's learner id; each is rejected, counted
+//     under its reason, visible in `flam-top --once --json`, and the run goes on (updates, weights
+//     versions rising, every process alive);
 //  3. kill -9 one actor: the run goes on; the restarted actor gets the newest weights within 2 s of
 //     subscribing and the learner accepts its segments (new episodes of that actor in log.csv).
 #include <gtest/gtest.h>
@@ -77,7 +81,11 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   // 2. Bad input from a foreign process.
   for (const auto& [kind, readers] : {std::pair<std::string, int>{"garbage-segments", 1},
                                       {"unknown-task-segment", 1},
-                                      {"wrong-shape-weights", 2}}) {
+                                      {"wrong-shape-weights", 2},
+                                      {"hostile-segments", 1},
+                                      {"hostile-labelled", 1},
+                                      {"foreign-weights", 2},
+                                      {"far-future-weights", 2}}) {
     const CommandResult r =
         run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
                     {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind", kind,
@@ -89,20 +97,30 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   const auto rejected = run.WaitFor(
       4,
       [&](const Snapshot& s) {
-        return s.Metric("reward", 0, "rejected.size_mismatch", 0) >= 1 &&
-               s.Metric("reward", 0, "rejected.non_finite", 0) >= 1 &&
-               s.Metric("reward", 0, "rejected.format_version", 0) >= 1 &&
-               s.Metric("reward", 0, "rejected.unknown_task", 0) >= 1 &&
-               s.Metric("actor", 0, "rejected.wrong_shape", 0) >= 1 &&
-               s.Metric("actor", 1, "rejected.wrong_shape", 0) >= 1;
+        bool all = s.Metric("reward", 0, "rejected.size_mismatch", 0) >= 2 &&
+                   s.Metric("reward", 0, "rejected.non_finite", 0) >= 1 &&
+                   s.Metric("reward", 0, "rejected.format_version", 0) >= 1 &&
+                   s.Metric("reward", 0, "rejected.unknown_task", 0) >= 1 &&
+                   s.Metric("reward", 0, "rejected.out_of_range", 0) >= 1 &&
+                   s.Metric("learner", 0, "rejected.out_of_range", 0) >= 1 &&
+                   s.Metric("learner", 0, "rejected.inconsistent", 0) >= 1;
+        for (uint32_t actor : {0u, 1u}) {
+          all = all && s.Metric("actor", actor, "rejected.wrong_shape", 0) >= 1 &&
+                s.Metric("actor", actor, "rejected.foreign_writer", 0) >= 1 &&
+                s.Metric("actor", actor, "rejected.out_of_range", 0) >= 1;
+        }
+        return all;
       },
       kWait, &last);
   ASSERT_TRUE(rejected.has_value()) << "not every bad sample was counted:\n" << last;
-  EXPECT_EQ(rejected->Process("reward", 0)->value("rejected", 0.0), 4.0) << rejected->Dump();
-  EXPECT_EQ(rejected->json()["totals"]["rejected"], 6.0) << rejected->Dump();
+  EXPECT_EQ(rejected->Process("reward", 0)->value("rejected", 0.0), 6.0) << rejected->Dump();
+  EXPECT_EQ(rejected->Process("learner", 0)->value("rejected", 0.0), 2.0) << rejected->Dump();
+  EXPECT_EQ(rejected->json()["totals"]["rejected"], 14.0) << rejected->Dump();
+  EXPECT_EQ(rejected->alive(), 4u) << "no hostile sample ended a process:\n" << rejected->Dump();
   EXPECT_EQ(rejected->Metric("learner", 0, "rejected.unknown_task", 0), 0)
       << "the reward service must stop the unknown task's segment";
-  // The run goes on: more updates, and the actors took no foreign weights (version 1,000,000).
+  // The run goes on: more updates, and the actors took no foreign weights (version 1,000,000 or
+  // 4294967295).
   const auto goes_on = run.WaitFor(
       4,
       [&](const Snapshot& s) {

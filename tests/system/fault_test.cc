@@ -17,6 +17,7 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -281,7 +282,7 @@ TEST(FaultTest, ALearnerOnAFullDiskStopsWithOneErrorAndKeepsItsCheckpoint) {
   SystemRun run("disk-full", 127, TinyRunYaml());
   const std::filesystem::path learner_dir = run.run_dir() / "learner";
   std::filesystem::create_directories(learner_dir);
-  if (mount("tmpfs", learner_dir.c_str(), "tmpfs", 0, "size=600k") != 0) {
+  if (mount("tmpfs", learner_dir.c_str(), "tmpfs", 0, "size=16m") != 0) {
     GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
   }
   struct Unmount {
@@ -290,13 +291,36 @@ TEST(FaultTest, ALearnerOnAFullDiskStopsWithOneErrorAndKeepsItsCheckpoint) {
   } unmount{learner_dir};
   const CommandResult up = run.Flam("up", {"--roles", "reward,actors", "--actors", "2"});
   ASSERT_EQ(up.exit_code, 0) << up.output;
-  // The learner as a child of the test, so that its exit status is seen: checkpoints every 3 s,
-  // none retried; the replay buffer outgrows the 600 KB within a minute.
+  // Once the first checkpoint is complete, another file fills the disk up to 150 KB, less than
+  // one agent.pt (about 450 KB): the next checkpoint meets a full disk, however much data the
+  // learner had by then.
+  std::atomic<bool> filled = false;
+  std::thread filler([&] {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(200);
+    while (!std::filesystem::exists(learner_dir / "checkpoints" / "checkpoint-000001") &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::ofstream out(learner_dir / "filler", std::ios::binary);
+    const std::string chunk(16 * 1024, 'x');
+    while (std::filesystem::space(learner_dir).available > 150 * 1024 + chunk.size() &&
+           out.write(chunk.data(), static_cast<std::streamsize>(chunk.size())) && out.flush()) {
+    }
+    filled = true;
+  });
+  struct Join {
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join{filler};
   const CommandResult learner = RunCommand(
       {(BinDir() / "flam-learner").string(), "--run", run.name(), "--config", run.config().string(),
        "--domain", std::to_string(run.domain()), "--run-dir", learner_dir.string(), "--set",
        "learner.checkpoint_minutes=0.05", "--set", "learner.checkpoint_retries=0"},
       std::chrono::seconds(240));
+  filler.join();
+  ASSERT_TRUE(filled) << "the first checkpoint never appeared:\n" << learner.output;
   EXPECT_EQ(learner.exit_code, 1) << learner.output;
   EXPECT_EQ(learner.output.find("terminate called"), std::string::npos) << learner.output;
   size_t errors = 0;

@@ -9,7 +9,18 @@
 //   unknown-task-segment  a well-formed segment of a task no reward constant exists for
 //                         (unknown_task at the reward service)
 //   wrong-shape-weights   well-formed PolicyWeights of the run's task for a 7-obs / 3-action model
-//                         (wrong_shape at every actor), with a version above any real one
+//                         under the run's learner id (wrong_shape at every actor), with a version
+//                         above any real one
+// and well-formed, finite samples that a hostile member could write:
+//   hostile-segments      to the reward service: an observation of 1e30 (out_of_range) and a
+//                         segment of l_s + 1 = 146 steps (size_mismatch)
+//   hostile-labelled      straight to the learner: an observation of 1e30 (out_of_range) and
+//                         R = 100 per step, which is not Eq. 7 of the sample's own fields
+//                         (inconsistent)
+//   foreign-weights       weights that fit the run's H1 task, from a learner id nobody started
+//                         (foreign_writer at every actor)
+//   far-future-weights    the same under the run's learner id with version 4294967295
+//                         (out_of_range at every actor that already applied weights)
 // Prints "published N" on success; exits 1 when no reader matched within 30 s.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -52,18 +63,47 @@ msg::TrajectorySegment UnknownTaskSegment() {
   return s;
 }
 
-msg::PolicyWeights WrongShapeWeights(const std::string& task) {
-  const flam::learner::ExportedPolicy exported = flam::testing::TinyExport(7, 3);
+// The run's learner id (run.learner_id's default): what a hostile member would claim.
+constexpr uint32_t kRunLearner = 0;
+
+std::vector<msg::TrajectorySegment> HostileSegments(const std::string& task) {
+  using transport::testing::MakeSegment;
+  msg::TrajectorySegment huge = MakeSegment(kForeignActor + 4, 0, 10, 51, 19);
+  huge.header().task_id(task);
+  huge.obs()[7] = 1e30f;
+  msg::TrajectorySegment too_long = MakeSegment(kForeignActor + 5, 0, 146, 51, 19);
+  too_long.header().task_id(task);
+  return {huge, too_long};
+}
+
+std::vector<msg::LabelledSegment> HostileLabelled(const std::string& task) {
+  using transport::testing::MakeLabelled;
+  msg::LabelledSegment huge = MakeLabelled(kForeignActor + 6, 0, 10, 51, 19);
+  huge.header().task_id(task);
+  huge.obs()[2] = 1e30f;
+  msg::LabelledSegment forged = MakeLabelled(kForeignActor + 7, 0, 10, 51, 19);
+  forged.header().task_id(task);
+  for (float& r : forged.reward()) r = 100.0f;
+  return {huge, forged};
+}
+
+msg::PolicyWeights Weights(const std::string& task, int obs_dim, int action_dim, uint32_t learner,
+                           uint32_t version) {
+  const flam::learner::ExportedPolicy exported = flam::testing::TinyExport(obs_dim, action_dim);
   msg::PolicyWeights w;
-  w.learner_id(kForeignLearner);
+  w.learner_id(learner);
   w.header().format_version(msg::kFormatVersion);
-  w.header().policy_version(kForeignVersion);
+  w.header().policy_version(version);
   w.header().task_id(task);
   w.act_randomly(false);
   w.model_spec(exported.model_spec);
   w.tensor_numel(exported.tensor_numel);
   w.data(exported.data);
   return w;
+}
+
+msg::PolicyWeights WrongShapeWeights(const std::string& task) {
+  return Weights(task, 7, 3, kRunLearner, kForeignVersion);
 }
 
 template <class T>
@@ -98,15 +138,27 @@ int main(int argc, char** argv) {
   app.add_option("--dds", config.dds);
   app.add_option("--kind", kind)
       ->required()
-      ->check(CLI::IsMember({"garbage-segments", "unknown-task-segment", "wrong-shape-weights"}));
+      ->check(CLI::IsMember({"garbage-segments", "unknown-task-segment", "wrong-shape-weights",
+                             "hostile-segments", "hostile-labelled", "foreign-weights",
+                             "far-future-weights"}));
   app.add_option("--readers", readers, "readers to wait for before publishing");
-  app.add_option("--task", task, "wrong-shape-weights: the run's task");
+  app.add_option("--task", task, "weights and labelled segments: the run's (H1) task");
   CLI11_PARSE(app, argc, argv);
   try {
     auto participant = transport::Participant::Create(config);
     if (kind == "garbage-segments") return Publish(participant, GarbageSegments(), readers);
     if (kind == "unknown-task-segment") {
       return Publish(participant, std::vector{UnknownTaskSegment()}, readers);
+    }
+    if (kind == "hostile-segments") return Publish(participant, HostileSegments(task), readers);
+    if (kind == "hostile-labelled") return Publish(participant, HostileLabelled(task), readers);
+    // H1: 51 observations, 19 actions (actors/sim/registry.h).
+    if (kind == "foreign-weights") {
+      return Publish(participant, std::vector{Weights(task, 51, 19, kForeignLearner, 2)}, readers);
+    }
+    if (kind == "far-future-weights") {
+      return Publish(participant, std::vector{Weights(task, 51, 19, kRunLearner, 4'294'967'295u)},
+                     readers);
     }
     return Publish(participant, std::vector{WrongShapeWeights(task)}, readers);
   } catch (const std::exception& e) {

@@ -79,8 +79,8 @@ std::string TinyRunYaml(const std::string& extra_yaml) {
       "run:\n"
       "  task: h1-stand-v0\n"
       "  seed: 5\n"
-      "actor:\n"
       "  segment_steps: 50\n"
+      "actor:\n"
       "  max_steps_per_s: 50\n"  // 2 actors: 100 env steps/s, about what the tiny learner takes
       "  status_period_ms: 250\n"
       "reward:\n"

@@ -28,12 +28,14 @@ constexpr const char* kTask = "dmc-cartpole-swingup-v0";
 constexpr int kEpisodeSteps = 500;  // Timeout(max_episode_steps=500) of the DMC cart-pole
 constexpr auto kDelivery = 60s;     // generous: ctest -j2 on a loaded 2-core machine
 
-// Weights `version` of `p` for `task`, on an instance (learner_id) of their own, so that keep-last
-// 1 never replaces one the actor has not taken yet.
+// Weights `version` of `p` for `task` from `learner` (0: the run's learner, run.learner_id).
+// Weights keep the last sample per learner: a test that writes several waits for each to be
+// taken.
 msg::PolicyWeights MakeWeights(uint32_t version, const learner::ExportedPolicy& p,
-                               const std::string& task = kTask, bool act_randomly = false) {
+                               const std::string& task = kTask, bool act_randomly = false,
+                               uint32_t learner = 0) {
   msg::PolicyWeights w;
-  w.learner_id(version);
+  w.learner_id(learner);
   w.header().policy_version(version);
   w.header().task_id(task);
   w.act_randomly(act_randomly);
@@ -59,7 +61,7 @@ class ActorTest : public ::testing::Test {
     config_.transport = transport::testing::TestConfig("fastdds", run_);
     config_.actor.id = 3;
     config_.actor.envs = 2;
-    config_.actor.segment_steps = 50;
+    config_.run.segment_steps = 50;
     config_.actor.episode_id_base = 1000;
     config_.actor.status_period_ms = 100;
     config_.actor.flush_timeout_s = 10;
@@ -162,18 +164,29 @@ TEST_F(ActorTest, RejectsWeightsOfTheWrongShapeAndActsWithGoodOnes) {
   Actor actor(config_, transport::Participant::Create(config_.transport), registry_);
   std::thread run([&] { actor.Run(); });
   const int obs = actor.obs_dim(), act = actor.action_dim();
+  // One bad sample at a time (keep-last 1 per learner id), each counted before the next.
+  const auto counted = [&](const char* metric) {
+    return watcher
+        .WaitFor(
+            "actor", 3,
+            [metric](const msg::ProcessStatus& s) { return MetricOf(s, metric) == 1.0; }, kDelivery)
+        .has_value();
+  };
   auto wrong_shape = MakeWeights(10, flam::testing::TinyExport(obs + 1, act), kTask);
-  auto wrong_task = MakeWeights(11, flam::testing::TinyExport(obs, act), "h1-stand-v0");
   ASSERT_TRUE(weights.Write(wrong_shape));
+  ASSERT_TRUE(counted("rejected.wrong_shape")) << "wrong shape never counted";
+  auto wrong_task = MakeWeights(11, flam::testing::TinyExport(obs, act), "h1-stand-v0");
   ASSERT_TRUE(weights.Write(wrong_task));
+  ASSERT_TRUE(counted("rejected.unknown_task")) << "wrong task never counted";
+  // Weights that fit, from a learner id this run did not start: foreign, never applied.
+  auto foreign =
+      MakeWeights(1'000'000, flam::testing::TinyExport(obs, act), kTask, false, /*learner=*/77);
+  ASSERT_TRUE(weights.Write(foreign));
   const auto rejected = watcher.WaitFor(
       "actor", 3,
-      [](const msg::ProcessStatus& s) {
-        return MetricOf(s, "rejected.wrong_shape") == 1.0 &&
-               MetricOf(s, "rejected.unknown_task") == 1.0;
-      },
+      [](const msg::ProcessStatus& s) { return MetricOf(s, "rejected.foreign_writer") == 1.0; },
       kDelivery);
-  ASSERT_TRUE(rejected.has_value()) << "the actor's status never counted both rejections";
+  ASSERT_TRUE(rejected.has_value()) << "the foreign learner's weights were never counted";
   EXPECT_EQ(rejected->weights_version(), 0u);
   EXPECT_EQ(rejected->state().to_string(), "seeding");
 
@@ -187,6 +200,26 @@ TEST_F(ActorTest, RejectsWeightsOfTheWrongShapeAndActsWithGoodOnes) {
       },
       kDelivery);
   ASSERT_TRUE(applied.has_value()) << "the actor never reported acting with version 12";
+  // A far-future version under the run's learner id (forged, or a learner gone wrong) would shadow
+  // every real one: refused, and the actor keeps acting with version 12.
+  auto far = MakeWeights(12 + config_.actor.max_version_jump + 1,
+                         flam::testing::TinyExport(obs, act), kTask);
+  ASSERT_TRUE(weights.Write(far));
+  const auto refused = watcher.WaitFor(
+      "actor", 3,
+      [](const msg::ProcessStatus& s) { return MetricOf(s, "rejected.out_of_range") == 1.0; },
+      kDelivery);
+  ASSERT_TRUE(refused.has_value()) << "the far-future version was never counted";
+  EXPECT_EQ(refused->weights_version(), 12u);
+  auto next = MakeWeights(13, flam::testing::TinyExport(obs, act), kTask);
+  ASSERT_TRUE(weights.Write(next));
+  EXPECT_TRUE(watcher
+                  .WaitFor(
+                      "actor", 3,
+                      [](const msg::ProcessStatus& s) { return s.weights_version() == 13; },
+                      kDelivery)
+                  .has_value())
+      << "the real learner's next version was not applied after the refused one";
   // Only now: a reader that is not drained would hold the actor back (back-pressure).
   transport::Reader<msg::TrajectorySegment> segments(peer_);
   bool acted = false;
@@ -195,9 +228,9 @@ TEST_F(ActorTest, RejectsWeightsOfTheWrongShapeAndActsWithGoodOnes) {
   while (!acted && std::chrono::steady_clock::now() < deadline) {
     batch.clear();
     segments.Take(batch, 200ms);
-    for (const auto& s : batch) acted = acted || s.header().policy_version() == 12;
+    for (const auto& s : batch) acted = acted || s.header().policy_version() == 13;
   }
-  EXPECT_TRUE(acted) << "no segment says version 12 acted";
+  EXPECT_TRUE(acted) << "no segment says version 13 acted";
   common::RequestShutdown();
   run.join();
   const auto stopped = watcher.WaitFor(
@@ -285,7 +318,7 @@ TEST_F(ActorTest, BackPressureMakesTheActorWaitAndLoseNoSegment) {
                                           "--set",
                                           std::string("run.task=") + kTask,
                                           "--set",
-                                          "actor.segment_steps=50",
+                                          "run.segment_steps=50",
                                           "--set",
                                           "actor.queue_segments=4",
                                           "--set",

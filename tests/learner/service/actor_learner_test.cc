@@ -58,7 +58,7 @@ TEST(ActorLearnerTest, UpdatesRunAndTheActorsWeightsVersionRises) {
                                          "--actor-id",
                                          "1",
                                          "--set",
-                                         "actor.segment_steps=50",
+                                         "run.segment_steps=50",
                                          "--set",
                                          "actor.status_period_ms=100",
                                          "--set",

@@ -316,6 +316,26 @@ TEST(AgentTest, SavingsDoNotChangeTheUpdates) {
   EXPECT_NEAR(xa[0], xb[0], 1e-4);
 }
 
+// Finite values that overflow inside the networks (a hostile sample past the transport's limits,
+// transport.limits raised) are guarded as NaN is: the update is skipped and counted, and the
+// weights stay finite and as they were.
+TEST(AgentTest, HugeFiniteValuesThatOverflowSkipTheUpdateAndKeepTheWeights) {
+  Agent agent(TinyConfig(), {kObs, kAct, 100}, 4);
+  const ExportedPolicy before = agent.ExportPolicy();
+  Batch obs = RandomBatch(6);
+  obs.obs[13] = 1e30f;
+  EXPECT_EQ(agent.Update(obs).status, UpdateStatus::kSkippedNonFinite);
+  EXPECT_EQ(agent.skipped_updates(), 1);
+  EXPECT_EQ(agent.ExportPolicy().data, before.data);
+  // A reward near FLT_MAX does not overflow: the two-hot targets live in symlog space, clipped to
+  // the bins, so the update applies and the weights stay finite.
+  Batch reward = RandomBatch(6);
+  reward.reward[2] = 3e38f;
+  EXPECT_EQ(agent.Update(reward).status, UpdateStatus::kApplied);
+  EXPECT_EQ(agent.Update(RandomBatch(6)).status, UpdateStatus::kApplied);
+  for (float w : agent.ExportPolicy().data) ASSERT_TRUE(std::isfinite(w));
+}
+
 TEST(AgentTest, ANanInTheBatchSkipsTheUpdateCountsItAndKeepsTheWeights) {
   Agent agent(TinyConfig(), {kObs, kAct, 100}, 4);
   const ExportedPolicy before = agent.ExportPolicy();

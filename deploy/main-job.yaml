@@ -1,8 +1,11 @@
 # The main job: the run file `deploy/flam run` (and `up`) use when no --config is given. One learner,
 # one reward service and 2 actors on h1-stand-v0 with the learner's default small model, on the CPU,
-# sized so that a 2-core machine without a GPU finishes in about 10 minutes (measured: 8.5 min on a
-# 2-core machine that ran two other training jobs) and that the learned policy acts for most of the
-# run (log.csv: policy_version > 1 from the first episode after the seed burst on).
+# sized so that a 2-core machine without a GPU finishes in about 11 minutes, training and the final
+# evaluation of `deploy/flam run` included (measured: 10.6 and 11.6 min on a 2-core machine with one
+# other training job), and that the learned policy acts for most of the run (log.csv:
+# policy_version > 1 from the first episode after the seed burst on). What it shows at the end
+# (learned weights against random actions, 10 episodes each) is in README §3: at this budget one of
+# two seeds beat random actions clearly, the other did not.
 #
 # Two settings deviate from what a real run gets by default (a run file without them):
 #  - learner.seed_steps 1000 instead of the reference's max(1000, 5 x episode length) = 5000 for

@@ -17,6 +17,7 @@
 // DeriveSeed(seed, {k, 1}). SIGINT/SIGTERM stop after the current step; the partial episode is
 // reported with "interrupted": true and the process exits 0.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -61,6 +62,7 @@ int Run(const std::string& task, const EnvOptions& options, int episodes, const 
   }
   std::vector<float> action(spec.action_dim, 0.0f);
   std::vector<double> term_sums(spec.reward_terms.size());
+  std::vector<double> returns;
   flam::common::SegmentFile segments;
   std::array<float, flam::msg::kRobotPoseDim> pose{};
   std::array<double, 3> support_pos{};
@@ -119,8 +121,24 @@ int Run(const std::string& task, const EnvOptions& options, int episodes, const 
       terms[spec.reward_terms[i]] = length ? term_sums[i] / length : 0.0;
     }
     line["term_means"] = terms;
+    returns.push_back(ret);
     if (flam::common::ShutdownRequested()) line["interrupted"] = true;
     std::cout << line.dump() << std::endl;
+  }
+  if (!returns.empty()) {
+    // One last line over every episode: what a baseline comparison reads.
+    double sum = 0, sq = 0;
+    for (double r : returns) sum += r, sq += r * r;
+    const double n = static_cast<double>(returns.size());
+    const double mean = sum / n;
+    nlohmann::json summary = {
+        {"summary", true},
+        {"task", spec.id},
+        {"policy", policy},
+        {"episodes", returns.size()},
+        {"mean_return", mean},
+        {"std_return", n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0}};
+    std::cout << summary.dump() << std::endl;
   }
   if (!segments_path.empty()) {
     flam::common::WriteSegmentFile(segments_path, segments);

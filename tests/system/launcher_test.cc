@@ -2,7 +2,8 @@
 // and wait; no DDS): `scale` after `up --actor-id-base K` numbers actors from K, an empty --set
 // list passes no --set, and a stopped actor's id is reused by the next `scale`; and how it
 // protects a run: bad run names, flags and configs start nothing, a process that dies at once fails
-// `up` without changing the run's saved settings, a run with checkpoints resumes unless --fresh.
+// `up` without changing the run's saved settings, a run with checkpoints resumes unless --fresh;
+// `run` evaluates the final weights against random actions once the learner's budget is spent.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -29,17 +30,20 @@ class LauncherTest : public ::testing::Test {
  protected:
   LauncherTest() : tmp_("flam-launcher") {
     fs::create_directories(tmp_.path() / "bin");
-    for (const std::string exe : {"flam-actor", "flam-learner", "flam-reward"}) {
+    for (const std::string exe : {"flam-actor", "flam-learner", "flam-reward", "flam-env"}) {
       const fs::path stub = tmp_.path() / "bin" / exe;
-      // --print-config: accepts (or, when $0.reject exists, rejects) the configuration and exits.
-      // Otherwise records its arguments (one per line; renamed into place when complete) and
-      // waits until SIGTERM ends the sleep, or exits at once when $0.die exists.
+      // --print-config: accepts (or, when $0.reject exists, rejects) the configuration, prints
+      // $0.dump if it exists and exits. Otherwise records its arguments (one per line; renamed
+      // into place when complete), exits at once when $0.die exists, prints $0.say if it exists,
+      // and then exits (flam-env, or an actor with --eval) or waits until SIGTERM ends the sleep.
       std::ofstream(stub)
           << "#!/bin/sh\nfor a in \"$@\"; do\n  if [ \"$a\" = --print-config ]; then\n"
              "    if [ -e \"$0.reject\" ]; then echo \"[error] error: config key 'x': bad\" >&2; "
-             "exit 1; fi\n    exit 0\n  fi\ndone\n"
+             "exit 1; fi\n    [ -e \"$0.dump\" ] && cat \"$0.dump\"\n    exit 0\n  fi\ndone\n"
              "for a in \"$@\"; do echo \"$a\"; done > \"$0.$$.tmp\"\n"
-             "mv \"$0.$$.tmp\" \"$0.$$.args\"\n[ -e \"$0.die\" ] && exit 3\nexec sleep 600\n";
+             "mv \"$0.$$.tmp\" \"$0.$$.args\"\n[ -e \"$0.die\" ] && exit 3\n"
+             "[ -e \"$0.say\" ] && cat \"$0.say\"\ncase \"$0\" in *flam-env) exit 0 ;; esac\n"
+             "for a in \"$@\"; do [ \"$a\" = --eval ] && exit 0; done\nexec sleep 600\n";
       fs::permissions(stub, fs::perms::owner_all);
     }
   }
@@ -241,6 +245,44 @@ TEST_F(LauncherTest, ARunWithCheckpointsResumesUnlessFresh) {
   }
   EXPECT_TRUE(kept);
   EXPECT_NE(Flam("up", {"--resume", "--fresh"}).exit_code, 0);
+}
+
+TEST_F(LauncherTest, RunEvaluatesTheFinalWeightsAgainstRandomActions) {
+  const fs::path bin = tmp_.path() / "bin";
+  // What the real processes print: the learner once its budget is spent (learner.linger), the
+  // evaluation actor and flam-env at the end.
+  std::ofstream(bin / "flam-learner.say")
+      << "[info] learner 0: budget spent; the final weights (version 7) stay published until the "
+         "learner is stopped\n";
+  std::ofstream(bin / "flam-actor.say") << "[info] actor 100000: evaluation with weights version "
+                                           "7: mean task return 50.00 +- 5.00 over 10 episodes\n";
+  std::ofstream(bin / "flam-env.say")
+      << R"({"summary":true,"task":"h1-stand-v0","policy":"random","episodes":10,)"
+      << R"("mean_return":15.5,"std_return":3.0})"
+      << "\n";
+  std::ofstream(bin / "flam-actor.dump") << "run:\n  task: h1-stand-v0\n  seed: 3\nactor:\n"
+                                         << "  assets_dir: \"\"\n  max_steps_per_s: 8\n";
+  const CommandResult run = Flam("run", {"--actors", "2", "--eval-episodes", "10"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(Args("flam-learner", 1), HasSubstr("learner.linger=true\n"));
+  EXPECT_THAT(run.output, HasSubstr("learned weights (version 7, mppi):"));
+  EXPECT_THAT(run.output, HasSubstr("50.00 +- 5.00"));
+  EXPECT_THAT(run.output, HasSubstr("15.50 +- 3.00"));
+  // (50 - 15.5) / sqrt((25 + 9) / 10) = 18.7 standard errors.
+  EXPECT_THAT(run.output, HasSubstr("+34.50 (18.7 standard errors): the learned policy beats"));
+  // The evaluation actor is one more actor, unpaced and planning; the random baseline plays the
+  // run's task with the run's seed.
+  const std::string actors = Args("flam-actor", 3);
+  EXPECT_THAT(actors, HasSubstr("--eval\n--episodes\n10\n"));
+  EXPECT_THAT(actors, HasSubstr("actor.acting=mppi\n"));
+  EXPECT_THAT(actors, HasSubstr("actor.max_steps_per_s=0\n"));
+  const std::string env = Args("flam-env", 1);
+  EXPECT_THAT(env, HasSubstr("--task\nh1-stand-v0\n--policy\nrandom\n--episodes\n10\n--seed\n3\n"));
+  std::stringstream json;
+  json << std::ifstream(tmp_.path() / "runs" / "launcher" / "evaluation.json").rdbuf();
+  EXPECT_THAT(json.str(), HasSubstr(R"("learned_mean":50.00)"));
+  EXPECT_THAT(json.str(), HasSubstr(R"("random_mean":15.5)"));
+  EXPECT_TRUE(PidFiles().empty()) << "run stops every process it started";
 }
 
 }  // namespace

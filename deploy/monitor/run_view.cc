@@ -79,7 +79,9 @@ int64_t RunView::Staleness(const ProcessView& p) const {
     if (q.role == names::kRoleLearner) newest = std::max<int64_t>(newest, q.weights_version);
   }
   if (newest < 0) return 0;
-  return std::max<int64_t>(0, newest - static_cast<int64_t>(p.weights_version));
+  // Not clipped: an actor ahead of every learner (< 0) acts with weights no learner of this run
+  // published, which the table marks.
+  return newest - static_cast<int64_t>(p.weights_version);
 }
 
 nlohmann::json RunView::ToJson(const std::string& run, double now_s) const {
@@ -153,7 +155,11 @@ std::string RunView::RenderTable(const std::string& run, double now_s, int width
                        Pad(std::to_string(p->weights_version), 6, true) + Pad(stale, 6, true) +
                        Pad(queue, 6, true) + Pad(Fixed(rej, 0), 6, true) + "  " + returns;
     if (static_cast<int>(line.size()) > width) line.resize(static_cast<size_t>(std::max(width, 0)));
-    const bool stale_weights = p->role == names::kRoleActor && p->Metric("weights_stale") > 0;
+    // A few versions ahead is the learner's status lagging its weights (status every second);
+    // far ahead is weights no learner of this run published.
+    constexpr int64_t kAheadOfStatusLag = 100;
+    const bool stale_weights = p->role == names::kRoleActor && (p->Metric("weights_stale") > 0 ||
+                                                                Staleness(*p) < -kAheadOfStatusLag);
     const char* tint = !alive ? dim : (rej > 0 || stale_weights ? red : "");
     out += std::string(tint) + line + reset + "\n";
   }

@@ -44,7 +44,8 @@ class RunView {
     return now_s - p.last_seen_s <= lost_after_s_;
   }
   size_t AliveCount(double now_s) const;
-  // Weights versions an actor is behind the newest version any learner reports (0 if none).
+  // Weights versions an actor is behind the newest version any learner reports (0 if none),
+  // negative when it is ahead of every learner (weights no learner of the run published).
   int64_t Staleness(const ProcessView& p) const;
 
   nlohmann::json ToJson(const std::string& run, double now_s) const;

@@ -49,6 +49,17 @@ TEST(RunViewTest, OrdersRolesAndComputesActorStaleness) {
   EXPECT_EQ(json["processes"][3]["staleness"], 2);
 }
 
+// Shown as it is: an actor on a version no learner reports (forged weights) is not "up to date".
+TEST(RunViewTest, AnActorAheadOfEveryLearnerHasNegativeStaleness) {
+  RunView view;
+  view.Update(Status("learner", 0, 5), 0.0);
+  view.Update(Status("actor", 0, 200'005), 0.0);
+  const auto procs = view.Processes();
+  ASSERT_EQ(procs.size(), 2u);
+  EXPECT_EQ(view.Staleness(*procs[1]), -200'000);
+  EXPECT_EQ(view.ToJson("r1", 1.0)["processes"][1]["staleness"], -200'000);
+}
+
 TEST(RunViewTest, ProcessesWithoutRecentStatusAreShownAsLost) {
   RunView view(/*lost_after_s=*/5.0);
   view.Update(Status("actor", 0, 1), 0.0);

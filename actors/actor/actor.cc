@@ -4,7 +4,6 @@
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <limits>
 #include <random>
 #include <thread>
@@ -15,6 +14,7 @@
 #include "actors/actor/weights_receiver.h"
 #include "actors/sim/registry.h"
 #include "common/log.h"
+#include "common/sample_stats.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
 #include "idl/status/status_publisher.h"
@@ -469,15 +469,11 @@ ActorStats Actor::Run() {
   spdlog::info("actor {}: stopped after {} env steps, {} episodes, {} segments sent ({} dropped)",
                a.id, stats.env_steps, stats.episodes, stats.segments_sent, stats.segments_dropped);
   if (a.eval && !m.eval_returns.empty()) {
-    double sum = 0, sq = 0;
-    for (double r : m.eval_returns) sum += r, sq += r * r;
-    const double n = static_cast<double>(m.eval_returns.size());
-    const double mean = sum / n;
-    const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
+    const common::MeanSd returns = common::SampleMeanSd(m.eval_returns);
     spdlog::info(
         "actor {}: evaluation with weights version {}: mean task return {:.2f} +- {:.2f} "
         "over {} episodes",
-        a.id, stats.weights_version, mean, sd, m.eval_returns.size());
+        a.id, stats.weights_version, returns.mean, returns.sd, m.eval_returns.size());
   }
   return stats;
 }

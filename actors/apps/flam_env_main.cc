@@ -29,6 +29,7 @@
 #include "actors/sim/registry.h"
 #include "actors/sim/scripted_motion.h"
 #include "common/log.h"
+#include "common/sample_stats.h"
 #include "common/seed.h"
 #include "common/segment_file.h"
 #include "common/shutdown.h"
@@ -127,17 +128,10 @@ int Run(const std::string& task, const EnvOptions& options, int episodes, const 
   }
   if (!returns.empty()) {
     // One last line over every episode: what a baseline comparison reads.
-    double sum = 0, sq = 0;
-    for (double r : returns) sum += r, sq += r * r;
-    const double n = static_cast<double>(returns.size());
-    const double mean = sum / n;
-    nlohmann::json summary = {
-        {"summary", true},
-        {"task", spec.id},
-        {"policy", policy},
-        {"episodes", returns.size()},
-        {"mean_return", mean},
-        {"std_return", n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0}};
+    const flam::common::MeanSd stats = flam::common::SampleMeanSd(returns);
+    nlohmann::json summary = {{"summary", true},           {"task", spec.id},
+                              {"policy", policy},          {"episodes", returns.size()},
+                              {"mean_return", stats.mean}, {"std_return", stats.sd}};
     std::cout << summary.dump() << std::endl;
   }
   if (!segments_path.empty()) {

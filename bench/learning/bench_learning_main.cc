@@ -37,6 +37,7 @@
 #include "common/csv.h"
 #include "common/log.h"
 #include "common/plot.h"
+#include "common/sample_stats.h"
 #include "common/shutdown.h"
 
 extern char** environ;
@@ -158,12 +159,8 @@ json BandJson(const flam::bench::SeedBand& b, size_t i) {
 }
 
 json MeanStd(const std::vector<double>& v) {
-  double sum = 0, sq = 0;
-  for (double x : v) sum += x, sq += x * x;
-  const double n = static_cast<double>(v.size());
-  const double mean = v.empty() ? NAN : sum / n;
-  const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
-  return {{"mean", mean}, {"std", sd}, {"per_seed", v}};
+  const flam::common::MeanSd s = flam::common::SampleMeanSd(v);
+  return {{"mean", s.mean}, {"std", s.sd}, {"per_seed", v}};
 }
 
 json NumberOrNull(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }

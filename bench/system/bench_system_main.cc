@@ -13,8 +13,8 @@
 //    per 50 ingested steps and never holds ingest back (update_ratio 0.02, max_update_lag 0), so
 //    that what is measured is the actor -> reward service -> learner data path, not the learner's
 //    update rate.
-// ratio = system env steps/s / raw env steps/s (issue 6 target: >= 0.8; the raw rate is the mean of
-// a raw run just before and one just after the system run); weights latency target: < 1000 ms in
+// ratio = system env steps/s / raw env steps/s (target: >= kRatioTarget; the raw rate is the mean
+// of a raw run just before and one just after the system run); weights latency target: < 1000 ms in
 // every actor. The CPU time of every process in the window shows where the cores went: on a small
 // host the reward service and the learner compete with the actors for them, so ratio_per_cpu_s
 // (env steps per CPU-second of the actors, system / raw) separates what DDS and segment building
@@ -53,6 +53,9 @@ extern char** environ;
 
 namespace flam::bench {
 namespace {
+
+// The system delivers at least this share of the raw actors' env steps/s (docs/transport.md §6).
+constexpr double kRatioTarget = 0.9;
 
 using namespace std::chrono_literals;
 using Json = nlohmann::json;
@@ -462,7 +465,7 @@ int main(int argc, char** argv) {
                       {"system", sys},
                       {"ratio", ratio},
                       {"ratio_per_cpu_s", ratio_cpu},
-                      {"ratio_target_met", ratio >= 0.8},
+                      {"ratio_target_met", ratio >= kRatioTarget},
                       {"weights_latency_target_met",
                        sys["weights_latency_ms"]["max"].get<double>() >= 0 &&
                            sys["weights_latency_ms"]["max"].get<double>() < 1000}});
@@ -474,7 +477,7 @@ int main(int argc, char** argv) {
                 {"cores", std::thread::hardware_concurrency()},
                 {"seconds", s.seconds},
                 {"raw_seconds", s.raw_seconds},
-                {"targets", {{"ratio", 0.8}, {"weights_latency_ms", 1000}}},
+                {"targets", {{"ratio", kRatioTarget}, {"weights_latency_ms", 1000}}},
                 {"runs", runs}};
     std::cout << out.dump(2) << std::endl;
     if (temp) fs::remove_all(s.work_dir);

@@ -4,13 +4,16 @@
 // binary again, --role pub/sub) on loopback:
 //  - segments: full-size TrajectorySegments (~150 KB) written for --seconds as fast as the writer
 //    goes (back-pressure waited out); the subscriber's rate after a 1 s warm-up, loss from the
-//    per-writer seq, and one-way latency (send_time_ns to take, same host clock);
+//    per-writer seq, one-way latency (send_time_ns to take, same host clock), and the CPU per
+//    sample in steady state (the publisher's write loop plus the subscriber's measured window);
 //  - weights: --weights PolicyWeights of 20 MB, one at a time (the next after the previous one was
 //    acknowledged); one-way delivery time from just before write() to after take().
 // The baseline is `ddsperf pub size <segment bytes>` / `ddsperf sub` (keep-all, reliable), two more
 // processes given the very Cyclone configuration the cyclone backend generates (lo, 127.0.0.1
-// peers, no multicast, same buffers and fragment sizes). ratio_to_ddsperf = ours / ddsperf.
-// Everything runs on one domain of its own; the host is shared, so numbers are noisy.
+// peers, no multicast, same buffers and fragment sizes), measured over its steady state the same
+// way. Each pair's run follows a ddsperf run of its own (interleaved, --repeat times); the summary
+// holds the medians (docs/transport.md §5). Everything runs on one domain of its own; the host is
+// shared, so numbers are noisy.
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -28,6 +31,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "common/log.h"
@@ -49,6 +53,10 @@ constexpr uint32_t kObsDim = 210;            // ~150 KB per segment, as DDS.md m
 constexpr uint32_t kActionDim = 19;          // h1
 constexpr size_t kWeightFloats = 5'000'000;  // 20 MB
 constexpr auto kIdleEnd = 10s;               // a subscriber gives up after this long without data
+// Targets (docs/transport.md): per pair, the median of the interleaved runs.
+constexpr double kMinRateRatio = 0.9;  // samples/s over ddsperf's
+constexpr double kMaxCpuRatio = 1.5;   // CPU per sample over ddsperf's
+constexpr double kWeightsP50Ms = 300;  // 20 MB weights, write to take
 // segment_index of the publisher's last segment: the subscriber stops there (not counted).
 constexpr uint32_t kEndMarker = 0xFFFFFFFFu;
 
@@ -103,8 +111,9 @@ void Say(const std::string& line) {
 }
 
 TransportConfig BenchConfig(const std::string& dds, int domain, const std::string& run,
-                            int heartbeat_ms) {
+                            int heartbeat_ms, bool shared_memory = false) {
   TransportConfig config;
+  config.shared_memory = shared_memory;
   config.dds = dds;
   config.domain = domain;
   config.run = run;
@@ -141,6 +150,7 @@ int PublishSegments(const TransportConfig& config, double seconds) {
   auto s = FullSegment();
   uint64_t written = 0;
   uint64_t retries = 0;
+  const double cpu_start = SelfCpuSeconds();
   const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
                                             std::chrono::duration<double>(seconds));
   for (uint32_t i = 0; SteadyClock::now() < end; ++i) {
@@ -148,10 +158,15 @@ int PublishSegments(const TransportConfig& config, double seconds) {
     while (!writer.Write(s)) ++retries;
     ++written;
   }
+  const double loop_cpu = SelfCpuSeconds() - cpu_start;
   s.header().segment_index(kEndMarker);
   while (!writer.Write(s)) ++retries;
   writer.WaitForAcknowledgments(60s);
-  Say(Json{{"written", written}, {"back_pressure_retries", retries}, {"cpu_s", SelfCpuSeconds()}}
+  Say(Json{{"written", written},
+           {"back_pressure_retries", retries},
+           {"cpu_s", SelfCpuSeconds()},
+           {"write_loop_cpu_s", loop_cpu},
+           {"cpu_us_per_sample", written > 0 ? loop_cpu * 1e6 / static_cast<double>(written) : 0}}
           .dump());
   return 0;
 }
@@ -163,6 +178,10 @@ int SubscribeSegments(const TransportConfig& config) {
   std::vector<msg::TrajectorySegment> got;
   std::vector<double> arrival_s;   // steady seconds since the first sample
   std::vector<double> latency_ms;  // one-way
+  // CPU from the first sample after the warm-up to the last one, and the samples in between.
+  double window_cpu_start = -1;
+  double window_cpu_end = 0;
+  uint64_t window_samples = 0;
   uint64_t first_seq = 0;
   uint64_t last_seq = 0;
   uint64_t bytes = 0;
@@ -172,7 +191,12 @@ int SubscribeSegments(const TransportConfig& config) {
   bool end = false;
   while (!end && SteadyClock::now() < give_up) {
     got.clear();
-    if (reader.Take(got, arrival_s.empty() ? 60s : kIdleEnd) == 0) break;
+    // At most a reader's history per call, as the learner and the reward service take: a call
+    // that took everything available would never return while the writer outpaces it, and its
+    // batch's arrival time would be late for every sample in it.
+    if (reader.Take(got, arrival_s.empty() ? 60s : kIdleEnd, transport::kSegmentHistory) == 0) {
+      break;
+    }
     const auto now = SteadyClock::now();
     const uint64_t now_ns = RealtimeNs();
     for (const auto& s : got) {
@@ -185,11 +209,20 @@ int SubscribeSegments(const TransportConfig& config) {
         first_seq = s.header().seq();
       }
       arrival_s.push_back(Seconds(now - first));
+      if (arrival_s.back() >= 1.0) {
+        if (window_cpu_start < 0) {
+          window_cpu_start = SelfCpuSeconds();
+        } else {
+          ++window_samples;
+        }
+      }
       latency_ms.push_back(static_cast<double>(now_ns - s.header().send_time_ns()) * 1e-6);
       last_seq = s.header().seq();
       bytes += wire;
     }
+    if (window_cpu_start >= 0) window_cpu_end = SelfCpuSeconds();
   }
+  const double window_cpu = window_cpu_start >= 0 ? window_cpu_end - window_cpu_start : 0;
   // Rate after a 1 s warm-up (discovery, first-touch allocation), like ddsperf's per-second lines.
   const auto warm = std::lower_bound(arrival_s.begin(), arrival_s.end(), 1.0);
   const size_t n_warm = static_cast<size_t>(arrival_s.end() - warm);
@@ -205,6 +238,10 @@ int SubscribeSegments(const TransportConfig& config) {
            {"latency_ms_p99", Percentile(latency_ms, 0.99)},
            {"rejected", reader.Rejections().Total()},
            {"subscriber_cpu_s", SelfCpuSeconds()},
+           {"window_cpu_s", window_cpu},
+           {"window_samples", window_samples},
+           {"cpu_us_per_sample",
+            window_samples > 0 ? window_cpu * 1e6 / static_cast<double>(window_samples) : 0},
            {"bytes", bytes}}
           .dump());
   return 0;
@@ -298,15 +335,17 @@ struct Settings {
   int weights = 10;
   int repeat = 3;
   int heartbeat_ms = TransportConfig{}.heartbeat_ms;
+  bool shared_memory = false;  // transport.shared_memory of every Fast DDS process
   bool ddsperf = true;
   std::vector<std::pair<std::string, std::string>> pairs;
 };
 
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
                         const std::string& run, const std::string& extra) {
-  return fmt::format("{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {}",
+  return fmt::format("{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {}",
                      std::filesystem::read_symlink("/proc/self/exe").string(), role, dds,
-                     settings.domain, settings.heartbeat_ms, run, extra);
+                     settings.domain, settings.heartbeat_ms, run,
+                     settings.shared_memory ? "--shared-memory" : "", extra);
 }
 
 Json RunPair(const std::string& kind, const std::string& writer, const std::string& reader,
@@ -326,60 +365,103 @@ Json RunPair(const std::string& kind, const std::string& writer, const std::stri
   }
   Json result = Json::parse(sub_line);
   result["publisher"] = Json::parse(pub_line);
-  const double cpu = ReapedChildrenCpuSeconds() - cpu_before;
-  result["cpu_s"] = cpu;
-  if (result["received"].get<double>() > 0) {
-    result["cpu_us_per_sample"] = cpu * 1e6 / result["received"].get<double>();
+  result["cpu_s"] = ReapedChildrenCpuSeconds() - cpu_before;  // everything, start-up included
+  if (kind == "segments") {
+    // Steady state: the publisher's write loop and the subscriber's window, per sample each.
+    result["subscriber_cpu_us_per_sample"] = result["cpu_us_per_sample"];
+    result["publisher_cpu_us_per_sample"] = result["publisher"]["cpu_us_per_sample"];
+    result["cpu_us_per_sample"] = result["subscriber_cpu_us_per_sample"].get<double>() +
+                                  result["publisher_cpu_us_per_sample"].get<double>();
   }
   result["writer"] = writer;
   result["reader"] = reader;
   return result;
 }
 
-// Runs ddsperf sub + pub (two processes) with `config_xml` and returns the subscriber's mean rate
-// over its per-second reports after the first.
+// CPU seconds (user + system) process `pid` has used so far, or nullopt once it is gone.
+std::optional<double> ProcessCpuSeconds(int pid) {
+  std::ifstream in(fmt::format("/proc/{}/stat", pid));
+  std::string stat;
+  if (!std::getline(in, stat)) return std::nullopt;
+  // Fields after the command name (which may hold spaces) in parentheses; utime, stime are the
+  // 14th and 15th of the line.
+  std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+  std::string field;
+  double utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) stime = std::stod(field);
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// Runs ddsperf sub + pub (two processes) with `config_xml`. Like the project's pairs it measures
+// steady state only: from the subscriber's second per-second report with data (the first holds
+// discovery and warm-up) to its last report of a full second of publishing (the reports after the
+// publisher stopped would count idle seconds), the samples per second and the CPU per sample of
+// both processes over that window, read from /proc at each report.
 Json RunDdsperf(const std::string& config_xml, int domain, size_t size, double seconds) {
   const auto xml_path =
       std::filesystem::temp_directory_path() / fmt::format("flam-bench-ddsperf-{}.xml", getpid());
   std::ofstream(xml_path) << config_xml;
-  const double cpu_before = ReapedChildrenCpuSeconds();
   const std::string env = fmt::format("CYCLONEDDS_URI=file://{}", xml_path.string());
   const int duration = static_cast<int>(seconds + 1.5);
-  Child sub(fmt::format("{} ddsperf -i {} -k all -D {} sub 2>&1", env, domain, duration + 2));
-  Child pub(
-      fmt::format("{} ddsperf -i {} -k all -D {} pub size {} 2>&1", env, domain, duration, size));
+  // "echo $$; exec": the first line is the pid of the shell that becomes ddsperf.
+  const auto start = [&](const std::string& args) {
+    auto child = std::make_unique<Child>(
+        fmt::format("echo $$; exec env {} ddsperf -i {} -k all {} 2>&1", env, domain, args));
+    const auto pid_line = child->Line();
+    if (!pid_line) throw std::runtime_error("ddsperf did not start");
+    return std::pair(std::move(child), std::stoi(*pid_line));
+  };
+  auto [sub, sub_pid] = start(fmt::format("-D {} sub", duration + 2));
+  auto [pub, pub_pid] = start(fmt::format("-D {} pub size {}", duration, size));
   // "[pid] 2.001  size 150676 total 9254 lost 0 delta 3709 lost 0 rate 3.72 kS/s ..."
   const std::regex line_re(
       R"(\] ([0-9.]+)\s+size (\d+) total (\d+) lost (\d+) delta (\d+) lost (\d+) rate ([0-9.]+) kS/s)");
-  std::vector<std::pair<double, uint64_t>> totals;  // (time, total)
+  struct Report {
+    double t;
+    uint64_t total;
+    uint64_t delta;
+    std::optional<double> sub_cpu, pub_cpu;
+  };
+  std::vector<Report> reports;
   uint64_t lost = 0;
-  while (auto line = sub.Line()) {
+  while (auto line = sub->Line()) {
     std::smatch m;
-    if (std::regex_search(*line, m, line_re)) {
-      totals.emplace_back(std::stod(m[1]), std::stoull(m[3]));
+    if (std::regex_search(*line, m, line_re) && std::stoull(m[3]) > 0) {
+      reports.push_back({std::stod(m[1]), std::stoull(m[3]), std::stoull(m[5]),
+                         ProcessCpuSeconds(sub_pid), ProcessCpuSeconds(pub_pid)});
       lost = std::stoull(m[4]);
     }
   }
-  pub.Finish();
-  sub.Finish();
-  const double cpu = ReapedChildrenCpuSeconds() - cpu_before;
+  pub->Finish();
+  sub->Finish();
   std::filesystem::remove(xml_path);
-  // Skip the first report (discovery and warm-up), as the project's subscriber skips its first
-  // second.
+  // Window [a, b]: a = the second report; b = the last report followed by one with data.
   double rate = 0.0;
-  if (totals.size() >= 3) {
-    const auto& a = totals[1];
-    const auto& b = totals.back();
-    rate = static_cast<double>(b.second - a.second) / (b.first - a.first);
+  double cpu_us = 0.0;
+  size_t b = 0;
+  for (size_t i = 1; i + 1 < reports.size(); ++i) {
+    if (reports[i + 1].delta > 0) b = i;
   }
-  const double total = totals.empty() ? 0.0 : static_cast<double>(totals.back().second);
+  const size_t a = 1;
+  if (b > a) {
+    const auto& ra = reports[a];
+    const auto& rb = reports[b];
+    const auto samples = static_cast<double>(rb.total - ra.total);
+    rate = samples / (rb.t - ra.t);
+    if (ra.sub_cpu && rb.sub_cpu && ra.pub_cpu && rb.pub_cpu && samples > 0) {
+      cpu_us = (*rb.sub_cpu - *ra.sub_cpu + *rb.pub_cpu - *ra.pub_cpu) * 1e6 / samples;
+    }
+  }
   return Json{{"samples_per_s", rate},
               {"MB_per_s", rate * static_cast<double>(size) / 1e6},
-              {"received", total},
-              {"cpu_s", cpu},
-              {"cpu_us_per_sample", total > 0 ? cpu * 1e6 / total : 0.0},
+              {"received", reports.empty() ? 0 : reports.back().total},
+              {"window_reports", b > a ? b - a : 0},
+              {"cpu_us_per_sample", cpu_us},
               {"lost", lost},
-              {"reports", totals.size()},
+              {"reports", reports.size()},
               {"command",
                fmt::format("ddsperf -i {} -k all sub / ddsperf -k all pub size {}", domain, size)}};
 }
@@ -401,6 +483,7 @@ int Orchestrate(const Settings& settings) {
   out["seconds_per_run"] = settings.seconds;
   out["repeat"] = settings.repeat;
   out["heartbeat_ms"] = settings.heartbeat_ms;
+  out["shared_memory"] = settings.shared_memory;
 
   std::string xml;
   if (settings.ddsperf) {
@@ -416,7 +499,6 @@ int Orchestrate(const Settings& settings) {
   std::vector<double> ddsperf_cpu;
   std::map<std::string, std::vector<Json>> segment_runs;
   std::map<std::string, std::vector<double>> ratios;
-  std::map<std::string, std::vector<double>> cpu_ratios;
   for (int rep = 0; rep < settings.repeat; ++rep) {
     for (const auto& pair : settings.pairs) {
       Json d;
@@ -432,10 +514,6 @@ int Orchestrate(const Settings& settings) {
         r["ddsperf_samples_per_s"] = d["samples_per_s"];
         r["ratio_to_ddsperf"] = r["samples_per_s"].get<double>() / d["samples_per_s"].get<double>();
         ratios[PairKey(pair)].push_back(r["ratio_to_ddsperf"].get<double>());
-        if (r.value("cpu_us_per_sample", 0.0) > 0) {
-          cpu_ratios[PairKey(pair)].push_back(d["cpu_us_per_sample"].get<double>() /
-                                              r["cpu_us_per_sample"].get<double>());
-        }
       }
       segment_runs[PairKey(pair)].push_back(r);
     }
@@ -464,11 +542,16 @@ int Orchestrate(const Settings& settings) {
                  {"lost_total", lost},
                  {"runs", runs}};
     if (settings.ddsperf) {
+      // Medians of the per-run ratios, each to the ddsperf run just before it.
       const double ratio = Median(ratios[PairKey(pair)]);
-      summary["ratio_to_ddsperf"] = ratio;  // median of the per-run ratios
-      summary["meets_target"] = ratio >= 0.8;
-      // ddsperf's CPU per sample / ours: >= 1 means no more CPU per sample than ddsperf.
-      summary["cpu_efficiency_vs_ddsperf"] = Median(cpu_ratios[PairKey(pair)]);
+      // CPU per sample is a cost, not a rate, and ours hardly moves between runs; ddsperf's did
+      // (47-126 us in one benchmark), so the ratio is to its median over all of its runs.
+      const double cpu_ratio = Median(cpu) / Median(ddsperf_cpu);
+      summary["ratio_to_ddsperf"] = ratio;
+      summary["cpu_ratio_to_ddsperf"] = cpu_ratio;  // ours / ddsperf's CPU per sample
+      summary["target"] = fmt::format(">= {} x ddsperf's samples/s, <= {} x its CPU per sample",
+                                      kMinRateRatio, kMaxCpuRatio);
+      summary["meets_target"] = ratio >= kMinRateRatio && cpu_ratio <= kMaxCpuRatio;
     }
     out["segments"].push_back(summary);
   }
@@ -477,9 +560,9 @@ int Orchestrate(const Settings& settings) {
                      fmt::format("--count {}", settings.weights));
     r["writer"] = pair.first;
     r["reader"] = pair.second;
-    r["target_ms"] = 1000;
-    r["meets_target"] =
-        r["delivery_ms_max"].get<double>() < 1000.0 && r["received"].get<int>() == settings.weights;
+    r["target"] = fmt::format("every sample, p50 < {} ms", kWeightsP50Ms);
+    r["meets_target"] = r["delivery_ms_p50"].get<double>() < kWeightsP50Ms &&
+                        r["received"].get<int>() == settings.weights;
     out["weights"].push_back(r);
   }
   std::fputs((out.dump(2) + "\n").c_str(), stdout);
@@ -515,6 +598,8 @@ int Main(int argc, char** argv) {
                                        : "expected writer:reader with fastdds|cyclone, got " + p;
       });
   app.add_flag("--no-ddsperf", no_ddsperf, "skip the ddsperf baseline");
+  app.add_flag("--shared-memory", settings.shared_memory,
+               "Fast DDS processes exchange data through shared memory (transport.shared_memory)");
   app.add_option("--role", role, "internal: pub-segments|sub-segments|pub-weights|sub-weights");
   app.add_option("--dds", dds, "internal: vendor of a child role")
       ->check(CLI::IsMember({"fastdds", "cyclone"}));
@@ -523,7 +608,8 @@ int Main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   common::InitLogging("bench-transport", "warn");
   try {
-    const TransportConfig config = BenchConfig(dds, settings.domain, run, settings.heartbeat_ms);
+    const TransportConfig config =
+        BenchConfig(dds, settings.domain, run, settings.heartbeat_ms, settings.shared_memory);
     if (role == "pub-segments") return PublishSegments(config, settings.seconds);
     if (role == "sub-segments") return SubscribeSegments(config);
     if (role == "pub-weights") return PublishWeights(config, count);

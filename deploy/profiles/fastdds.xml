@@ -11,7 +11,8 @@
   Defaults as in a run file without a transport section: loopback only (interface lo, unicast
   discovery with peer 127.0.0.1, no multicast), UDPv4 without shared memory, 4 MB socket buffers,
   64 KB datagrams, 64 participants probed per peer, participant lease 6 s announced every 2 s,
-  reliable writers' heartbeat 50 ms, partition "default" (= the run name: change it to yours).
+  reliable writers' heartbeat 50 ms, readers answering heartbeats at once, partition "default"
+  (= the run name: change it to yours).
   Multi-host runs: replace 127.0.0.1 below with this host's address (interfaceWhiteList, the
   locator lists) and list the other hosts in initialPeersList, as transport.interface/peers do.
 -->
@@ -151,6 +152,12 @@
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
@@ -228,6 +235,12 @@
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
@@ -306,6 +319,12 @@
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
@@ -384,6 +403,12 @@
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
   </profiles>

@@ -1,7 +1,11 @@
 #include "idl/transport/transport.h"
 
 #include <fmt/format.h>
+#include <malloc.h>
+#include <spdlog/spdlog.h>
 #include <time.h>
+
+#include <mutex>
 
 #include "common/shutdown.h"
 #include "idl/transport/backend.h"
@@ -64,6 +68,27 @@ bool MatchCount::WaitAtLeast(int n, Clock::time_point deadline) const {
 
 namespace {
 
+// glibc returns freed memory at the top of its heap to the OS above a 128 KB trim threshold and
+// serves blocks above its mmap threshold with fresh mappings, so a 150 KB segment or 20 MB weights
+// sample, allocated and freed at the sample rate, is page-faulted in again every time: measured
+// 4-5x the CPU per sample and a reader that falls behind (docs/transport.md). This keeps up to
+// `keep_freed_mb` of freed memory for reuse and serves blocks up to 32 MB (the largest mmap
+// threshold glibc accepts on 64-bit) from the heap. Process-wide, so the first participant sets it.
+void KeepFreedMemory(int keep_freed_mb) {
+  static std::once_flag once;
+  std::call_once(once, [keep_freed_mb] {
+    if (keep_freed_mb <= 0) return;
+    constexpr int kHeapBlocksUpTo = 32 << 20;
+    if (mallopt(M_MMAP_THRESHOLD, kHeapBlocksUpTo) != 1 ||
+        mallopt(M_TRIM_THRESHOLD, keep_freed_mb << 20) != 1) {
+      spdlog::warn(
+          "transport.keep_freed_mb = {}: the C library refused the setting; large "
+          "samples cost more CPU",
+          keep_freed_mb);
+    }
+  });
+}
+
 uint64_t RealtimeNs() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
@@ -78,6 +103,7 @@ uint64_t RealtimeNs() {
 std::shared_ptr<Participant> Participant::Create(const TransportConfig& config) {
   ValidateTransportConfig(config);
   WarnIfSocketBuffersCapped(config.socket_buffer_bytes);
+  KeepFreedMemory(config.keep_freed_mb);
   std::unique_ptr<detail::ParticipantImpl> impl;
   switch (ParseVendor(config.dds)) {
     case Vendor::kFastDds:

@@ -63,6 +63,15 @@ struct TransportConfig {
   // actors blocked for 10-20 s by a reward service that was killed.
   int lease_ms = 6000;
   int announce_ms = 2000;
+  // Freed memory (MB) the process keeps for reuse instead of returning it to the OS; set once per
+  // process by its first participant. Large samples are allocated and freed at the sample rate,
+  // and with glibc's defaults each one page-faults its memory in again (docs/transport.md).
+  int keep_freed_mb = 64;
+  // Fast DDS only: exchange data with Fast DDS processes on this host through shared memory
+  // (segments of shared_memory_segment_mb in /dev/shm) instead of loopback UDP (docs/transport.md
+  // §4). Other hosts and Cyclone peers are reached over UDP either way.
+  bool shared_memory = false;
+  int shared_memory_segment_mb = 16;
   // What every reader accepts beyond the schema (validation.h); limits.segment_steps is the run's
   // l_s, copied in by each process (ForRun).
   SampleLimits limits;
@@ -90,6 +99,15 @@ struct TransportConfig {
     v.Field("announce_ms", announce_ms,
             "participant announcement period (ms); must be below lease_ms",
             common::Range<int>{100, 600'000});
+    v.Field("keep_freed_mb", keep_freed_mb,
+            "freed memory (MB) this process keeps for reuse by the next samples; 0: the C "
+            "library's default",
+            common::Range<int>{0, 2047});
+    v.Field("shared_memory", shared_memory,
+            "Fast DDS: exchange data with Fast DDS processes on this host through shared memory");
+    v.Field("shared_memory_segment_mb", shared_memory_segment_mb,
+            "Fast DDS: size of each process's shared-memory segment (MB)",
+            common::Range<int>{1, 2047});
     v.Section("limits", limits);
   }
 };

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -54,9 +55,27 @@ std::optional<Rejection> CheckFinite(std::string_view field, float value) {
   return Reject(RejectReason::kNonFinite, fmt::format("{} is {} (must be finite)", field, value));
 }
 
-// Runs after CheckFinite: every value is finite, so one pass over |v| finds the largest.
+// True when every |v| <= limit (and so finite). Compares the bit patterns of |v| as integers, which
+// order like the values for non-negative floats and put Inf and NaN above every finite value, so
+// that the loop vectorizes.
+bool AllWithin(std::span<const float> values, double limit) {
+  float bound = static_cast<float>(std::min(limit, static_cast<double>(FLT_MAX)));
+  if (static_cast<double>(bound) > limit) bound = std::nextafter(bound, 0.0f);
+  uint32_t bound_bits;
+  std::memcpy(&bound_bits, &bound, sizeof bound_bits);
+  uint32_t beyond = 0;
+  for (float v : values) {
+    uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    beyond |= static_cast<uint32_t>((bits & 0x7fffffffu) > bound_bits);
+  }
+  return beyond == 0;
+}
+
+// Runs after CheckFinite: every value is finite.
 std::optional<Rejection> CheckMagnitude(std::string_view field, std::span<const float> values,
                                         double limit, std::string_view key) {
+  if (limit >= 0 && AllWithin(values, limit)) return std::nullopt;
   float largest = 0;
   for (float v : values) largest = std::max(largest, std::fabs(v));
   if (largest <= limit) return std::nullopt;

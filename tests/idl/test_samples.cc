@@ -141,6 +141,11 @@ msg::ProcessStatus MakeStatus(uint32_t process_id) {
 
 TransportConfig TestConfig(std::string_view dds, std::string_view run) {
   TransportConfig config;
+  constexpr std::string_view kSharedMemory = "+shm";
+  if (dds.ends_with(kSharedMemory)) {
+    dds.remove_suffix(kSharedMemory.size());
+    config.shared_memory = true;
+  }
   config.dds = std::string(dds);
   config.domain = kTestDomain;
   config.run = std::string(run);
@@ -148,10 +153,11 @@ TransportConfig TestConfig(std::string_view dds, std::string_view run) {
 }
 
 std::string UniqueRunName(std::string_view test_name) {
-  std::string name = fmt::format("t-{}-{}", test_name, getpid());
+  // The pid survives a long test name, and 6 characters are left for a suffix ("-other").
+  std::string name = fmt::format("t-{}-{}", test_name.substr(0, 48), getpid());
   std::replace_if(
       name.begin(), name.end(), [](char c) { return c == '/'; }, '.');
-  return name.substr(0, 64);
+  return name;
 }
 
 }  // namespace flam::transport::testing

@@ -36,7 +36,8 @@ float SegmentObsValue(uint32_t actor_id, uint32_t segment_index, size_t i);
 float WeightValue(uint32_t version, size_t i);
 
 // Loopback config for tests: a domain of the tests' own (below the ephemeral port range) and a run
-// name unique to `test_name` and this process tree.
+// name unique to `test_name` and this process tree. `dds` is a vendor name, or "fastdds+shm" for
+// Fast DDS with transport.shared_memory on.
 TransportConfig TestConfig(std::string_view dds, std::string_view run);
 std::string UniqueRunName(std::string_view test_name);
 inline constexpr int kTestDomain = 91;

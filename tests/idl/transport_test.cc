@@ -50,7 +50,9 @@ void PrintTo(const VendorPair& pair, std::ostream* os) {
 }
 
 std::string PairName(const ::testing::TestParamInfo<VendorPair>& info) {
-  const auto name = [](std::string_view v) { return v == "fastdds" ? "FastDds" : "Cyclone"; };
+  const auto name = [](std::string_view v) {
+    return v == "fastdds" ? "FastDds" : v == "fastdds+shm" ? "FastDdsShm" : "Cyclone";
+  };
   return std::string(name(info.param.writer)) + "To" + name(info.param.reader);
 }
 
@@ -366,12 +368,15 @@ TEST_P(TransportTest, ShutdownWakesBlockedReadersAndWaiters) {
   common::ResetShutdownForTesting();
 }
 
-INSTANTIATE_TEST_SUITE_P(VendorPairs, TransportTest,
-                         ::testing::Values(VendorPair{"fastdds", "fastdds"},
-                                           VendorPair{"cyclone", "cyclone"},
-                                           VendorPair{"fastdds", "cyclone"},
-                                           VendorPair{"cyclone", "fastdds"}),
-                         PairName);
+INSTANTIATE_TEST_SUITE_P(
+    VendorPairs, TransportTest,
+    ::testing::Values(VendorPair{"fastdds", "fastdds"}, VendorPair{"cyclone", "cyclone"},
+                      VendorPair{"fastdds", "cyclone"}, VendorPair{"cyclone", "fastdds"},
+                      // Shared memory between Fast DDS processes, and the
+                      // UDP it keeps for Cyclone peers.
+                      VendorPair{"fastdds+shm", "fastdds+shm"},
+                      VendorPair{"fastdds+shm", "cyclone"}, VendorPair{"cyclone", "fastdds+shm"}),
+    PairName);
 
 // Participants that are clients of a Fast DDS discovery server (multicast off, no peers) find each
 // other through it; the server runs on loopback like everything else.

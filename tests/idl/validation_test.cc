@@ -4,6 +4,7 @@
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -222,7 +223,24 @@ TEST(ValidationTest, HugeFiniteValuesAreRejectedBeyondTheConfiguredLimits) {
   // Values at the limit pass.
   auto edge = MakeSegment(1, 0);
   edge.obs()[0] = 1e6f;
+  edge.obs()[1] = -1e6f;
   EXPECT_EQ(ReasonOf(edge), RejectReason::kCount);
+  // The next float above the limit does not, whatever the sign.
+  edge.obs()[1] = -std::nextafter(1e6f, 2e6f);
+  EXPECT_EQ(ReasonOf(edge), RejectReason::kOutOfRange);
+  // A limit that is no float value bounds like the largest float below it.
+  SampleLimits between;
+  between.max_abs_obs = 1e6 + 0.01;  // floats near 1e6 are 0.0625 apart
+  edge.obs()[1] = 1e6f;
+  EXPECT_FALSE(Validate(edge, between).has_value());
+  edge.obs()[1] = std::nextafter(1e6f, 2e6f);
+  EXPECT_TRUE(Validate(edge, between).has_value());
+  // A limit beyond the float range admits every finite value.
+  SampleLimits unbounded;
+  unbounded.max_abs_obs = 1e300;
+  unbounded.max_abs_reward = 1e300;
+  edge.obs()[1] = -FLT_MAX;
+  EXPECT_FALSE(Validate(edge, unbounded).has_value());
 }
 
 TEST(ValidationTest, SegmentsLongerThanTheRunsLsAreRejected) {

@@ -149,7 +149,10 @@ TEST_F(FastDdsProfilesTest, EndpointProfilesHaveTheTopicsQos) {
     dds::DataReaderQos reader;
     ASSERT_EQ(subscriber->get_datareader_qos_from_profile(spec.name, reader),
               ReturnCode_t::RETCODE_OK);
-    ExpectSameTopicQos(reader, transport::fastdds::MakeDataReaderQos(spec));
+    const dds::DataReaderQos code_reader = transport::fastdds::MakeDataReaderQos(spec);
+    ExpectSameTopicQos(reader, code_reader);
+    EXPECT_EQ(reader.reliable_reader_qos().times.heartbeatResponseDelay,
+              code_reader.reliable_reader_qos().times.heartbeatResponseDelay);
     dds::PublisherQos pub;
     ASSERT_EQ(participant->get_publisher_qos_from_profile(spec.name, pub),
               ReturnCode_t::RETCODE_OK);

@@ -1,8 +1,10 @@
 // Cyclone DDS 0.10 backend (C API; there is no cyclonedds-cxx on Debian 12). The domain is created
 // explicitly from a generated XML configuration (cyclone/config_xml.h); one participant with one
-// publisher and one subscriber in the run's partition; a writer/reader per Writer/Reader. Samples
-// are converted to/from the idlc C structs (cyclone/convert.h).
+// publisher and one subscriber in the run's partition; a writer/reader per Writer/Reader. Writers
+// hand Cyclone a view of the sample as an idlc C struct; readers take the serialized sample and
+// deserialize it into the message class (cyclone/convert.h).
 #include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -184,14 +186,16 @@ class CycloneReader final : public ReaderImpl<T> {
     DeleteEntity(topic_, "topic " + topic_name_);
   }
 
+  // Takes the serialized samples (dds_takecdr) and deserializes each straight into a T: no
+  // intermediate C struct (convert.h).
   size_t TakeAvailable(std::vector<T>& out, size_t max_samples) override {
     constexpr size_t kBatch = 16;
     size_t taken = 0;
     while (taken < max_samples) {
-      void* samples[kBatch] = {};  // samples[0] == nullptr: Cyclone lends its buffers
+      ddsi_serdata* samples[kBatch] = {};
       dds_sample_info_t infos[kBatch];
       const auto want = static_cast<uint32_t>(std::min(kBatch, max_samples - taken));
-      const dds_return_t n = dds_take(reader_, samples, infos, kBatch, want);
+      const dds_return_t n = dds_takecdr(reader_, samples, want, infos, DDS_ANY_STATE);
       if (n < 0) {
         common::WarnOnce(fmt::format("transport.cyclone.take.{}", topic_name_),
                          fmt::format("Cyclone DDS: take on {} failed: {}; the reader keeps going",
@@ -199,17 +203,9 @@ class CycloneReader final : public ReaderImpl<T> {
         break;
       }
       for (dds_return_t i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;  // instance state change (a writer went away)
-        out.emplace_back();
-        cyclone::FromC(*static_cast<const typename CType<T>::Type*>(samples[i]), out.back());
-        ++taken;
-      }
-      if (n > 0) {
-        const dds_return_t rc = dds_return_loan(reader_, samples, n);
-        if (rc != DDS_RETCODE_OK) {
-          throw TransportError(fmt::format("Cyclone DDS: return_loan on {} failed: {}", topic_name_,
-                                           dds_strretcode(rc)));
-        }
+        // An invalid sample is an instance state change (a writer went away): no data.
+        if (infos[i].valid_data && Deserialize(*samples[i], out)) ++taken;
+        ddsi_serdata_unref(samples[i]);
       }
       if (static_cast<uint32_t>(n) < want) break;
     }
@@ -234,6 +230,22 @@ class CycloneReader final : public ReaderImpl<T> {
  private:
   static void OnMatched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
     static_cast<MatchCount*>(arg)->Set(static_cast<int>(status.current_count));
+  }
+
+  // Appends `sample` to `out`; false (and a warning, once) when it does not deserialize, which
+  // Cyclone's own validation of the CDR on receipt makes unexpected.
+  bool Deserialize(const ddsi_serdata& sample, std::vector<T>& out) const {
+    ddsrt_iovec_t cdr{};
+    ddsi_serdata* ref = ddsi_serdata_to_ser_ref(&sample, 0, ddsi_serdata_size(&sample), &cdr);
+    out.emplace_back();
+    const auto error = cyclone::FromCdr(
+        std::span<const char>(static_cast<const char*>(cdr.iov_base), cdr.iov_len), out.back());
+    ddsi_serdata_to_ser_unref(ref, &cdr);
+    if (!error) return true;
+    out.pop_back();
+    common::WarnOnce(fmt::format("transport.cyclone.deserialize.{}", topic_name_),
+                     fmt::format("Cyclone DDS: dropped a sample on {}: {}", topic_name_, *error));
+    return false;
   }
 
   std::string topic_name_;

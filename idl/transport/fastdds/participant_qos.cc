@@ -1,6 +1,7 @@
 #include "idl/transport/fastdds/participant_qos.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -72,7 +73,14 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
     local_ip = ResolveInterface(config.interface).ipv4;
     udp->interfaceWhiteList.push_back(local_ip);
   }
-  qos.transport().use_builtin_transports = false;  // no SHM (see the header)
+  qos.transport().use_builtin_transports = false;  // shared memory only when asked for
+  if (config.shared_memory) {
+    // docs/transport.md §4: Fast DDS peers on this host exchange data through /dev/shm; discovery,
+    // other hosts and Cyclone peers stay on UDP.
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(static_cast<uint32_t>(config.shared_memory_segment_mb) << 20);
+    qos.transport().user_transports.push_back(shm);
+  }
   qos.transport().user_transports.push_back(udp);
   qos.transport().send_socket_buffer_size = static_cast<uint32_t>(config.socket_buffer_bytes);
   qos.transport().listen_socket_buffer_size = static_cast<uint32_t>(config.socket_buffer_bytes);
@@ -116,7 +124,11 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
     builtin.metatrafficUnicastLocatorList.clear();
     builtin.metatrafficUnicastLocatorList.push_back(UdpLocator(local_ip, 0));
     qos.wire_protocol().default_unicast_locator_list.clear();
-    qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(local_ip, 0));
+    // With shared memory the data locators are left to the transports: Fast DDS then announces
+    // one per transport, the shared-memory one and the UDP one of the whitelisted interface.
+    if (!config.shared_memory) {
+      qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(local_ip, 0));
+    }
     qos.wire_protocol().default_multicast_locator_list.clear();
   }
   if (config.discovery_server.empty()) {
@@ -142,6 +154,10 @@ dds::DataWriterQos MakeDataWriterQos(const TopicSpec& spec, const TransportConfi
 dds::DataReaderQos MakeDataReaderQos(const TopicSpec& spec) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   ApplyTopic(qos, spec, spec.reader_history, spec.reader_depth);
+  // Acknowledge at once: Fast DDS's 5 ms wait after each heartbeat held a Cyclone writer, whose
+  // window adapts to how fast it is acknowledged, to ~3,600 segments/s (10,000 without the wait;
+  // docs/transport.md).
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = MillisecondsDuration(0);
   return qos;
 }
 

@@ -20,8 +20,9 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 inline constexpr uint32_t kMaxMessageSize = 65500;
 
 // Builds the participant QoS. Throws TransportError for a config the host cannot honour (unknown
-// interface). Only UDPv4 is used: no shared memory, so kill -9 leaves no /dev/shm segments behind
-// and Fast DDS never picks SHM between containers that do not share /dev/shm (DDS.md §6.6-7).
+// interface). UDPv4, plus Fast DDS's shared-memory transport when config.shared_memory is set (off
+// by default: kill -9 leaves /dev/shm segments behind, and processes that share /dev/shm talk
+// through it even when they are meant to be on different hosts; docs/transport.md §4).
 eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config);
 
 // A writer / reader of `spec`: history, resource limits (`depth` samples per instance for up to

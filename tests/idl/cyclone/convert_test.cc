@@ -1,5 +1,7 @@
 #include "idl/transport/cyclone/convert.h"
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <gtest/gtest.h>
 
 #include "tests/idl/test_samples.h"
@@ -12,18 +14,30 @@ using testing::MakeSegment;
 using testing::MakeStatus;
 using testing::MakeWeights;
 
-// ToC then FromC gives back the sample; the generated operator== compares every field.
+// `in` as XCDR1 with its encapsulation header, as a Cyclone reader holds it (the wire format both
+// vendors share; the Cyclone-written direction runs in transport_test's vendor pairs).
+template <class T>
+std::vector<char> Serialize(const T& in) {
+  std::vector<char> bytes(T::getCdrSerializedSize(in) + 4);
+  eprosima::fastcdr::FastBuffer buffer(bytes.data(), bytes.size());
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                             eprosima::fastcdr::Cdr::DDS_CDR);
+  cdr.serialize_encapsulation();
+  in.serialize(cdr);
+  bytes.resize(cdr.getSerializedDataLength());
+  return bytes;
+}
+
 template <class T>
 T RoundTrip(const T& in) {
-  typename CType<T>::Type c{};
-  ViewScratch scratch;
-  ToC(in, c, scratch);
+  const auto bytes = Serialize(in);
   T out;
-  FromC(c, out);
+  const auto error = FromCdr(std::span<const char>(bytes), out);
+  EXPECT_FALSE(error) << *error;
   return out;
 }
 
-TEST(ConvertTest, EveryMessageTypeSurvivesAViewAndACopyBack) {
+TEST(ConvertTest, EveryMessageTypeDeserializesFromItsCdr) {
   const auto segment = MakeSegment(2, 5, 3, 4, 2);
   EXPECT_TRUE(RoundTrip(segment) == segment);
   const auto labelled = MakeLabelled(2, 5);
@@ -32,6 +46,16 @@ TEST(ConvertTest, EveryMessageTypeSurvivesAViewAndACopyBack) {
   EXPECT_TRUE(RoundTrip(weights) == weights);
   const auto status = MakeStatus(9);
   EXPECT_TRUE(RoundTrip(status) == status);
+}
+
+TEST(ConvertTest, TruncatedOrEmptyCdrIsAnErrorNotACrash) {
+  const auto bytes = Serialize(MakeSegment(2, 5, 3, 4, 2));
+  for (size_t keep : {size_t{0}, size_t{3}, size_t{4}, bytes.size() / 2, bytes.size() - 1}) {
+    msg::TrajectorySegment out;
+    const auto error = FromCdr(std::span<const char>(bytes.data(), keep), out);
+    ASSERT_TRUE(error) << "kept " << keep << " of " << bytes.size() << " bytes";
+    EXPECT_NE(error->find("does not deserialize"), std::string::npos) << *error;
+  }
 }
 
 TEST(ConvertTest, AViewSharesTheSequenceBuffersInsteadOfCopying) {
@@ -58,9 +82,7 @@ TEST(ConvertTest, BoundedStringsFillTheirArraysExactly) {
   ViewScratch scratch;
   ToC(segment, c, scratch);
   EXPECT_EQ(std::string(c.header.task_id), longest);
-  msg::TrajectorySegment back;
-  FromC(c, back);
-  EXPECT_EQ(back.header().task_id().to_string(), longest);
+  EXPECT_EQ(RoundTrip(segment).header().task_id().to_string(), longest);
 }
 
 TEST(ConvertTest, EmptySequencesStayEmpty) {

@@ -1,6 +1,7 @@
 #include "idl/transport/fastdds/participant_qos.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
 
@@ -29,6 +30,25 @@ TEST(ParticipantQosTest, UsesOnlyUdpWithLargeBuffersAndNoSharedMemory) {
   EXPECT_EQ(udp.receiveBufferSize, 4u << 20);
   EXPECT_EQ(udp.maxMessageSize, 65500u);
   EXPECT_EQ(udp.maxInitialPeersRange, 64u);  // default 4 finds only four processes per host
+}
+
+TEST(ParticipantQosTest, SharedMemoryIsAddedBesideUdpAndAnnouncesItsOwnLocators) {
+  TransportConfig config;
+  config.shared_memory = true;
+  config.shared_memory_segment_mb = 8;
+  const auto qos = MakeParticipantQos(config);
+  ASSERT_EQ(qos.transport().user_transports.size(), 2u);
+  const auto* shm = dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(
+      qos.transport().user_transports.at(0).get());
+  ASSERT_NE(shm, nullptr) << "the first transport must be shared memory";
+  EXPECT_EQ(shm->segment_size(), 8u << 20);
+  EXPECT_NE(
+      dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports.at(1).get()),
+      nullptr);
+  // Discovery stays on loopback UDP; data locators are left to the transports (one each).
+  ASSERT_EQ(qos.wire_protocol().builtin.metatrafficUnicastLocatorList.size(), 1u);
+  EXPECT_TRUE(qos.wire_protocol().default_unicast_locator_list.empty());
+  EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
 }
 
 TEST(ParticipantQosTest, DefaultsKeepDiscoveryOnLoopbackUnicast) {

@@ -493,12 +493,11 @@ int Orchestrate(const Settings& settings) {
     xml = transport::cyclone::MakeConfigXml(
         BenchConfig("cyclone", settings.domain, "ddsperf", settings.heartbeat_ms), options);
   }
-  // Each pair's run follows a ddsperf run of its own, and its ratio is taken to that run: the load
-  // of the shared host drifts over minutes, much less over the ~15 s of one ddsperf + pair couple.
+  // Each pair's run follows a ddsperf run of its own, so that ddsperf and every pair sample the
+  // same stretches of the shared host's load; each run's ratio to its neighbour is kept too.
   std::vector<double> ddsperf_rates;
   std::vector<double> ddsperf_cpu;
   std::map<std::string, std::vector<Json>> segment_runs;
-  std::map<std::string, std::vector<double>> ratios;
   for (int rep = 0; rep < settings.repeat; ++rep) {
     for (const auto& pair : settings.pairs) {
       Json d;
@@ -513,7 +512,6 @@ int Orchestrate(const Settings& settings) {
       if (settings.ddsperf && d["samples_per_s"].get<double>() > 0) {
         r["ddsperf_samples_per_s"] = d["samples_per_s"];
         r["ratio_to_ddsperf"] = r["samples_per_s"].get<double>() / d["samples_per_s"].get<double>();
-        ratios[PairKey(pair)].push_back(r["ratio_to_ddsperf"].get<double>());
       }
       segment_runs[PairKey(pair)].push_back(r);
     }
@@ -542,10 +540,11 @@ int Orchestrate(const Settings& settings) {
                  {"lost_total", lost},
                  {"runs", runs}};
     if (settings.ddsperf) {
-      // Medians of the per-run ratios, each to the ddsperf run just before it.
-      const double ratio = Median(ratios[PairKey(pair)]);
-      // CPU per sample is a cost, not a rate, and ours hardly moves between runs; ddsperf's did
-      // (47-126 us in one benchmark), so the ratio is to its median over all of its runs.
+      // Our median over ddsperf's median over all of its runs. The per-run ratios (to the
+      // ddsperf run just before each, kept in "runs") carry ddsperf's own run-to-run spread on
+      // top of ours: its samples/s moved by +-15% and its CPU per sample by 2.5x (47-126 us)
+      // between runs of one benchmark, ours by less than 5% (docs/transport.md §5).
+      const double ratio = Median(rates) / Median(ddsperf_rates);
       const double cpu_ratio = Median(cpu) / Median(ddsperf_cpu);
       summary["ratio_to_ddsperf"] = ratio;
       summary["cpu_ratio_to_ddsperf"] = cpu_ratio;  // ours / ddsperf's CPU per sample

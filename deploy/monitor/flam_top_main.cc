@@ -73,7 +73,10 @@ int main(int argc, char** argv) {
     const bool color = !json && isatty(STDOUT_FILENO);
     while (!flam::common::ShutdownRequested()) {
       batch.clear();
-      reader.Take(batch, std::chrono::milliseconds(100));
+      // At most one sample per instance the reader holds: a flood of status samples cannot keep
+      // one call taking forever and the table from being drawn.
+      reader.Take(batch, std::chrono::milliseconds(100),
+                  static_cast<size_t>(flam::transport::kMaxInstances));
       const double now = MonotonicS();
       for (const auto& s : batch) view.Update(s, now);
       const bool expected_reached =

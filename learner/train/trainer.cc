@@ -363,11 +363,21 @@ TrainResult Trainer::Run() {
   LogProgress(true);
   // A run that ends on an episode end finishes the boundary (so that a resumed run continues
   // exactly as an uninterrupted one); otherwise the open episode is dropped.
-  if (done && !result_.interrupted) {
+  // A finished run that is resumed ran no step: it has no open episode to finish.
+  if (done && !result_.interrupted && !ep_reward_.empty()) {
     next_checkpoint_ = std::numeric_limits<int64_t>::max();
     EpisodeBoundary();
   }
   Checkpoint();
+  // The final evaluation. Evaluations run at the first episode end after each multiple of
+  // eval_freq; where episodes end early (a humanoid that falls) the last of them can lie thousands
+  // of steps before the end of the budget, so a run that did not just evaluate evaluates the
+  // weights it ends with. After the checkpoint: a run resumed with a larger budget continues from
+  // the state before this evaluation, exactly as a run that never stopped.
+  if (!result_.interrupted && cfg_.eval_episodes > 0 && step_ > cfg_.steps &&
+      (result_.evals.empty() || result_.evals.back().step < cfg_.steps)) {
+    result_.evals.push_back(Evaluate());
+  }
   result_.updates = agent_->num_updates();
   result_.updates_waiting = pending_updates_;
   if (pending_updates_ > 0) {

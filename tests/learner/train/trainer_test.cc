@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -140,14 +141,53 @@ TEST(TrainerTest, AResumedRunContinuesExactlyLikeAnUninterruptedOne) {
       EXPECT_EQ(a.rows[i][a.Column(col)], b.rows[i][b.Column(col)]) << col << " row " << i;
     }
   }
+  // The split run has one more evaluation: the final one of its first part (step 80), taken
+  // after that part's checkpoint, so the continuation does not see it. Every other one matches.
   const common::CsvTable ea = common::ReadCsv(straight_dir / "eval.csv");
-  const common::CsvTable eb = common::ReadCsv(split_dir / "eval.csv");
+  common::CsvTable eb = common::ReadCsv(split_dir / "eval.csv");
+  const auto final_of_first_part = std::ranges::find_if(
+      eb.rows, [&](const auto& row) { return row[eb.Column("step")] == 80.0; });
+  ASSERT_NE(final_of_first_part, eb.rows.end()) << "the first part's final evaluation";
+  eb.rows.erase(final_of_first_part);
   ASSERT_EQ(ea.rows.size(), eb.rows.size());
   for (size_t i = 0; i < ea.rows.size(); ++i) {
+    EXPECT_EQ(ea.rows[i][ea.Column("step")], eb.rows[i][eb.Column("step")]);
     EXPECT_EQ(ea.rows[i][ea.Column("mean_return")], eb.rows[i][eb.Column("mean_return")]);
   }
   std::filesystem::remove_all(straight_dir);
   std::filesystem::remove_all(split_dir);
+}
+
+// Evaluations follow the first episode end after each multiple of eval_freq, and a run whose last
+// one lies before the end of its budget evaluates the weights it ends with.
+TEST(TrainerTest, ARunEndsWithAnEvaluationOfItsFinalWeights) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto dir = TempDir("flam_trainer_final_eval");
+  PointMass env;                              // 20-step episodes
+  Trainer trainer(TinyConfig(dir, 79), env);  // eval_freq 50
+  const TrainResult r = trainer.Run();
+  std::vector<int64_t> steps;
+  for (const auto& e : r.evals) steps.push_back(e.step);
+  EXPECT_EQ(steps, (std::vector<int64_t>{0, 60, 80}));
+  const common::CsvTable logged = common::ReadCsv(dir / "eval.csv");
+  ASSERT_EQ(logged.rows.size(), 3u);
+  EXPECT_EQ(logged.rows.back()[logged.Column("step")], 80.0);
+  // A run whose budget ends right after an evaluation does not evaluate twice.
+  const auto aligned = TempDir("flam_trainer_final_eval_aligned");
+  const TrainResult s = Trainer(TinyConfig(aligned, 100), env).Run();
+  ASSERT_FALSE(s.evals.empty());
+  EXPECT_EQ(s.evals.back().step, 100);
+  EXPECT_EQ(s.evals.size(), 3u);  // 0, 60, 100
+  // Resuming the finished run runs no step and evaluates its final weights once more.
+  Trainer again(TinyConfig(dir, 79), env);
+  again.Resume();
+  const TrainResult t = again.Run();
+  EXPECT_EQ(t.env_steps, 80);
+  ASSERT_EQ(t.evals.size(), 1u);
+  EXPECT_EQ(t.evals[0].step, 80);
+  EXPECT_EQ(common::ReadCsv(dir / "eval.csv").rows.size(), 4u);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(aligned);
 }
 
 // Asks for shutdown (as SIGINT does) at a given step.

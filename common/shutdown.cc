@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
 #include <csignal>
 #include <map>
@@ -54,9 +55,13 @@ void Notify() {
   }
 }
 
+// The write end is non-blocking: a full pipe already holds a request, and a handler that blocked
+// would hang whichever thread the signal interrupted (a storm of SIGTERMs once hung a checkpoint).
 extern "C" void OnSignal(int) {
+  const int saved = errno;
   const char byte = 1;
   [[maybe_unused]] ssize_t n = write(g_pipe[1], &byte, 1);
+  errno = saved;
 }
 
 }  // namespace
@@ -65,12 +70,14 @@ void InstallShutdownHandlers() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (pipe2(g_pipe, O_CLOEXEC) != 0) return;
-    std::thread([] {
-      char byte;
-      while (read(g_pipe[0], &byte, 1) < 0) {
+    fcntl(g_pipe[1], F_SETFL, fcntl(g_pipe[1], F_GETFL) | O_NONBLOCK);
+    std::thread([] {  // drains the pipe for the life of the process; Notify is idempotent
+      char bytes[256];
+      while (true) {
+        if (read(g_pipe[0], bytes, sizeof bytes) > 0) Notify();
       }
-      Notify();
-    }).detach();
+    })
+        .detach();
     struct sigaction sa = {};
     sa.sa_handler = OnSignal;
     sigemptyset(&sa.sa_mask);

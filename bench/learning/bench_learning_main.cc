@@ -27,6 +27,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -112,6 +113,7 @@ bool RunAll(const std::vector<Run>& runs, int jobs, const fs::path& exe, const s
     Clock::time_point start;
   };
   std::map<pid_t, Active> active;
+  std::set<pid_t> stopped;  // children already sent SIGTERM: once each, they are checkpointing
   size_t next = 0;
   bool failed = false;
   while (true) {
@@ -126,7 +128,11 @@ bool RunAll(const std::vector<Run>& runs, int jobs, const fs::path& exe, const s
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid <= 0) {
       if (flam::common::WaitForShutdown(std::chrono::milliseconds(500))) {
-        for (const auto& [p, a] : active) kill(p, SIGTERM);  // they checkpoint and exit 0
+        for (const auto& [p, a] : active) {
+          if (stopped.insert(p).second) kill(p, SIGTERM);  // they checkpoint and exit 0
+        }
+        std::this_thread::sleep_for(
+            std::chrono::milliseconds(100));  // the wait returns at once now
       }
       continue;
     }

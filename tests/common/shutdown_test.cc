@@ -24,6 +24,19 @@ TEST(ShutdownTest, SigtermWakesWaitersAndCallbacks) {
   ResetShutdownForTesting();
 }
 
+// A supervisor that repeats SIGTERM must not hang its child: more signals than the self-pipe holds
+// (64 KiB on Linux), then a second round after a reset still wakes the process.
+TEST(ShutdownTest, ASignalStormNeitherBlocksTheHandlerNorLosesALaterRequest) {
+  ResetShutdownForTesting();
+  InstallShutdownHandlers();
+  for (int i = 0; i < 200000; ++i) std::raise(SIGTERM);  // hung in write() before the fix
+  EXPECT_TRUE(WaitForShutdown(std::chrono::seconds(30)));
+  ResetShutdownForTesting();
+  std::raise(SIGTERM);
+  EXPECT_TRUE(WaitForShutdown(std::chrono::seconds(30)));
+  ResetShutdownForTesting();
+}
+
 TEST(ShutdownTest, WaitTimesOutWithoutRequest) {
   ResetShutdownForTesting();
   EXPECT_FALSE(WaitForShutdown(std::chrono::milliseconds(1)));

@@ -9,6 +9,7 @@ flam_library(flam_common
     checksum.cc
     segment_file.cc
     data_path.cc
+    id_set.cc
     font.cc
     log.cc
     metrics.cc

@@ -47,6 +47,14 @@ struct Range {
   T hi;
 };
 
+// A rule a field's value must follow beyond its type (a list syntax, ...): `check` throws
+// ConfigError naming `key` when the value breaks it; `rule` is shown in the dumped help.
+template <class T>
+struct Check {
+  void (*check)(std::string_view key, const T& value);
+  std::string_view rule;
+};
+
 namespace config_internal {
 
 template <class T>
@@ -127,6 +135,11 @@ class YamlLoader {
     Read(key, value);
     config_internal::CheckRange(config_internal::JoinPath(path_, key), value, range);
   }
+  template <class T>
+  void Field(std::string_view key, T& value, std::string_view help, Check<T> rule) {
+    Read(key, value);
+    rule.check(config_internal::JoinPath(path_, key), value);
+  }
   void Choice(std::string_view key, std::string& value, std::string_view help,
               std::initializer_list<std::string_view> allowed) {
     Read(key, value);
@@ -197,6 +210,10 @@ class OverrideApplier {
   void Field(std::string_view key, T& value, std::string_view help, Range<T> range) {
     if (Apply(key, value)) config_internal::CheckRange(key_, value, range);
   }
+  template <class T>
+  void Field(std::string_view key, T& value, std::string_view help, Check<T> rule) {
+    if (Apply(key, value)) rule.check(key_, value);
+  }
   void Choice(std::string_view key, std::string& value, std::string_view help,
               std::initializer_list<std::string_view> allowed) {
     if (Apply(key, value)) config_internal::CheckChoice(key_, value, allowed);
@@ -252,6 +269,10 @@ class Validator {
   void Field(std::string_view key, T& value, std::string_view help, Range<T> range) {
     config_internal::CheckRange(config_internal::JoinPath(prefix_, key), value, range);
   }
+  template <class T>
+  void Field(std::string_view key, T& value, std::string_view help, Check<T> rule) {
+    rule.check(config_internal::JoinPath(prefix_, key), value);
+  }
   void Choice(std::string_view key, std::string& value, std::string_view help,
               std::initializer_list<std::string_view> allowed) {
     config_internal::CheckChoice(config_internal::JoinPath(prefix_, key), value, allowed);
@@ -283,6 +304,10 @@ class YamlDumper {
     Emit(key, value, help,
          " [" + config_internal::FormatScalar(range.lo) + ", " +
              config_internal::FormatScalar(range.hi) + "]");
+  }
+  template <class T>
+  void Field(std::string_view key, T& value, std::string_view help, Check<T> rule) {
+    Emit(key, value, help, " (" + std::string(rule.rule) + ")");
   }
   void Choice(std::string_view key, std::string& value, std::string_view help,
               std::initializer_list<std::string_view> allowed) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/config.h"
+#include "common/id_set.h"
 
 namespace flam::common {
 
@@ -17,6 +18,15 @@ struct RunSection {
   // The run's one learner: PolicyWeights.learner_id and its status id. Actors apply weights only
   // from this id.
   uint32_t learner_id = 0;
+  // The actor ids this run admits (an id list, common/id_set.h): the reward services and the
+  // learner count segments of any other id as foreign_writer and drop them, an actor with another
+  // id refuses to start. The default covers deploy/flam's training actors (ids from
+  // --actor-id-base up) and its final-evaluation actor (100000 + the base). Ids are not
+  // authenticated: this keeps strays and other runs' actors out, not a participant that copies an
+  // admitted id (docs/reliability.md).
+  std::string actor_ids = "0-255,100000-100255";
+
+  IdSet AdmittedActors() const { return IdSet::Parse(actor_ids); }
 
   template <class V>
   void Visit(V& v) {
@@ -28,6 +38,17 @@ struct RunSection {
             Range<int>{1, 1000});
     v.Field("learner_id", learner_id,
             "the run's learner (PolicyWeights.learner_id); actors apply weights from it only");
+    v.Field("actor_ids", actor_ids,
+            "actor ids the run admits; segments of other ids are dropped (foreign_writer)",
+            Check<std::string>{&CheckIdSet, "id list: 'A-B,C,...'"});
+  }
+
+  static void CheckIdSet(std::string_view key, const std::string& value) {
+    try {
+      IdSet::Parse(value);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("config key '" + std::string(key) + "': " + e.what());
+    }
   }
 };
 

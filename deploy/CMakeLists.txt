@@ -1,7 +1,7 @@
 # deploy/: the launcher (deploy/flam), DDS profiles, systemd units, and the monitor flam-top.
 flam_library(flam_monitor
   SOURCES monitor/run_view.cc
-  DEPS flam_msgs nlohmann_json::nlohmann_json)
+  DEPS flam_msgs flam_common nlohmann_json::nlohmann_json)
 
 flam_executable(flam-top
   SOURCES monitor/flam_top_main.cc

@@ -25,6 +25,13 @@ int main(int argc, char** argv) {
     if (episodes > 0) overrides.push_back("actor.episodes=" + std::to_string(episodes));
     flam::actor::ActorProcessConfig config;
     flam::common::LoadConfig(config, flags.config_path, overrides);
+    if (!config.run.AdmittedActors().Contains(config.actor.id)) {
+      throw flam::common::ConfigError(
+          "config key 'actor.id': actor " + std::to_string(config.actor.id) +
+          " is not admitted by run.actor_ids '" + config.run.actor_ids +
+          "'; the run's reward services and learner would drop its segments. Give every process "
+          "of the run a run.actor_ids that contains it");
+    }
     if (flags.print_config) {
       std::cout << flam::common::DumpConfig(config, true);
       return 0;

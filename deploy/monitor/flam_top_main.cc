@@ -18,13 +18,20 @@
 namespace {
 
 struct TopConfig {
+  flam::common::RunSection run;  // who belongs to the run (flam::monitor::Membership)
   flam::transport::TransportConfig transport;
   template <class V>
   void Visit(V& v) {
+    v.Section("run", run);
     v.Section("transport", transport);
-    for (const char* other : {"run", "actor", "reward", "learner", "launch"}) v.Ignore(other);
+    for (const char* other : {"actor", "reward", "learner", "launch"}) v.Ignore(other);
   }
 };
+
+// The status reader holds this many processes (keys) at most, far above kMaxInstances: a flood of
+// invented processes must not fill the reader before the run's own are seen. Keep-last 1 and taken
+// at once, so each costs ~100 bytes while it is not sampling.
+constexpr int kMonitorInstances = 65536;
 
 double MonotonicS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -65,8 +72,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     auto participant = flam::transport::Participant::Create(cfg.transport);
-    flam::transport::Reader<flam::msg::ProcessStatus> reader(participant);
-    flam::monitor::RunView view(lost_after_s);
+    flam::transport::TopicSpec spec = flam::transport::StatusTopic();
+    spec.max_instances = kMonitorInstances;
+    flam::transport::Reader<flam::msg::ProcessStatus> reader(participant, spec);
+    flam::monitor::RunView view(lost_after_s, flam::monitor::Membership::Of(cfg.run));
     std::vector<flam::msg::ProcessStatus> batch;
     const double start = MonotonicS();
     double next_draw = start + (once ? wait_s : 0.0);

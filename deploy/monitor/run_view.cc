@@ -45,9 +45,46 @@ double ProcessView::Rejected() const {
   return total;
 }
 
+bool RunView::IsMember(const std::string& role, uint32_t id) const {
+  if (role == names::kRoleLearner) return id == membership_.learner_id;
+  if (role == names::kRoleActor) return membership_.actors.Contains(id);
+  if (role == names::kRoleReward) return id < kMaxRewardShards;
+  return role == names::kRoleLauncher;
+}
+
 void RunView::Update(const msg::ProcessStatus& status, double now_s) {
   const std::string role = status.role().to_string();
-  ProcessView& p = processes_[{RoleOrder(role), role, status.process_id()}];
+  const Key key{RoleOrder(role), role, status.process_id()};
+  ProcessView* slot = nullptr;
+  if (IsMember(role, status.process_id())) {
+    slot = &processes_[key];
+  } else {
+    // Bounded: the newest kUnknownPerHost per host, kUnknownHosts hosts (the least recently
+    // heard-from one gives way), so that a flood of invented processes cannot grow the view.
+    const std::string host = status.host().to_string();
+    if (!unknown_.contains(host) && unknown_.size() >= kUnknownHosts) {
+      auto oldest = unknown_.begin();
+      double oldest_s = INFINITY;
+      for (auto it = unknown_.begin(); it != unknown_.end(); ++it) {
+        double newest = -INFINITY;
+        for (const auto& [k, p] : it->second) newest = std::max(newest, p.last_seen_s);
+        if (newest < oldest_s) oldest_s = newest, oldest = it;
+      }
+      unknown_dropped_ += oldest->second.size();
+      unknown_.erase(oldest);
+    }
+    auto& rows = unknown_[host];
+    if (!rows.contains(key) && rows.size() >= kUnknownPerHost) {
+      auto oldest = std::min_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+        return a.second.last_seen_s < b.second.last_seen_s;
+      });
+      rows.erase(oldest);
+      ++unknown_dropped_;
+    }
+    slot = &rows[key];
+    slot->member = false;
+  }
+  ProcessView& p = *slot;
   p.role = role;
   p.id = status.process_id();
   p.host = status.host().to_string();
@@ -64,6 +101,9 @@ void RunView::Update(const msg::ProcessStatus& status, double now_s) {
 std::vector<const ProcessView*> RunView::Processes() const {
   std::vector<const ProcessView*> out;
   for (const auto& [key, p] : processes_) out.push_back(&p);
+  for (const auto& [host, rows] : unknown_) {
+    for (const auto& [key, p] : rows) out.push_back(&p);
+  }
   return out;
 }
 
@@ -73,9 +113,17 @@ size_t RunView::AliveCount(double now_s) const {
   return n;
 }
 
+size_t RunView::UnknownAliveCount(double now_s) const {
+  size_t n = 0;
+  for (const auto& [host, rows] : unknown_) {
+    for (const auto& [key, p] : rows) n += Alive(p, now_s) ? 1 : 0;
+  }
+  return n;
+}
+
 int64_t RunView::Staleness(const ProcessView& p) const {
   int64_t newest = -1;
-  for (const auto& [key, q] : processes_) {
+  for (const auto& [key, q] : processes_) {  // members only: an unknown learner is not the run's
     if (q.role == names::kRoleLearner) newest = std::max<int64_t>(newest, q.weights_version);
   }
   if (newest < 0) return 0;
@@ -94,6 +142,7 @@ nlohmann::json RunView::ToJson(const std::string& run, double now_s) const {
     j["host"] = p->host;
     j["pid"] = p->pid;
     j["state"] = p->state;
+    j["member"] = p->member;
     j["alive"] = Alive(*p, now_s);
     j["age_s"] = now_s - p->last_seen_s;
     j["weights_version"] = p->weights_version;
@@ -105,6 +154,7 @@ nlohmann::json RunView::ToJson(const std::string& run, double now_s) const {
     j["recent_returns"] = p->recent_returns;
     j["rejected"] = p->Rejected();
     procs.push_back(std::move(j));
+    if (!p->member) continue;  // totals are the run's own
     if (Alive(*p, now_s) && p->role == names::kRoleActor)
       env_rate += p->Metric(std::string(names::kEnvStepsPerS));
     rejected += p->Rejected();
@@ -112,6 +162,8 @@ nlohmann::json RunView::ToJson(const std::string& run, double now_s) const {
   return {{"run", run},
           {"processes", procs},
           {"alive", AliveCount(now_s)},
+          {"unknown_alive", UnknownAliveCount(now_s)},
+          {"unknown_dropped", unknown_dropped_},
           {"totals", {{"env_steps_per_s", env_rate}, {"rejected", rejected}}}};
 }
 
@@ -149,21 +201,33 @@ std::string RunView::RenderTable(const std::string& run, double now_s, int width
     const size_t n = p->recent_returns.size();
     for (size_t i = n > 5 ? n - 5 : 0; i < n; ++i) returns += Fixed(p->recent_returns[i], 1) + " ";
     const double rej = p->Rejected();
-    std::string line = Pad(p->role, 8) + Pad(std::to_string(p->id), 4, true) + "  " +
-                       Pad(p->host, 14) + Pad(alive ? p->state : "LOST", 9) + Pad(steps, 9, true) +
-                       Pad(seg, 8, true) + Pad(upd, 8, true) +
-                       Pad(std::to_string(p->weights_version), 6, true) + Pad(stale, 6, true) +
-                       Pad(queue, 6, true) + Pad(Fixed(rej, 0), 6, true) + "  " + returns;
+    // "?": a process the run did not start (Membership), e.g. a stray or forged status.
+    std::string line =
+        Pad(p->member ? p->role : "?" + p->role, 8) + Pad(std::to_string(p->id), 4, true) + "  " +
+        Pad(p->host, 14) + Pad(alive ? p->state : "LOST", 9) + Pad(steps, 9, true) +
+        Pad(seg, 8, true) + Pad(upd, 8, true) + Pad(std::to_string(p->weights_version), 6, true) +
+        Pad(stale, 6, true) + Pad(queue, 6, true) + Pad(Fixed(rej, 0), 6, true) + "  " + returns;
     if (static_cast<int>(line.size()) > width) line.resize(static_cast<size_t>(std::max(width, 0)));
     // A few versions ahead is the learner's status lagging its weights (status every second);
     // far ahead is weights no learner of this run published.
     constexpr int64_t kAheadOfStatusLag = 100;
     const bool stale_weights = p->role == names::kRoleActor && (p->Metric("weights_stale") > 0 ||
                                                                 Staleness(*p) < -kAheadOfStatusLag);
-    const char* tint = !alive ? dim : (rej > 0 || stale_weights ? red : "");
+    const char* tint = !alive ? dim : (!p->member || rej > 0 || stale_weights ? red : "");
     out += std::string(tint) + line + reset + "\n";
   }
-  if (processes_.empty()) out += "(no process has reported yet: check --run, --domain and --dds)\n";
+  if (!unknown_.empty() || unknown_dropped_ > 0) {
+    size_t shown = 0;
+    for (const auto& [host, rows] : unknown_) shown += rows.size();
+    out += std::string(red) + "?: " + std::to_string(shown) +
+           " process(es) the run did not start (not run.learner_id or run.actor_ids)" +
+           (unknown_dropped_ > 0 ? ", " + std::to_string(unknown_dropped_) + " more not shown"
+                                 : std::string()) +
+           reset + "\n";
+  }
+  if (processes_.empty() && unknown_.empty()) {
+    out += "(no process has reported yet: check --run, --domain and --dds)\n";
+  }
   return out;
 }
 

@@ -137,6 +137,7 @@ struct LearnerService::Impl {
   transport::Reader<msg::LabelledSegment> reader;
   transport::RejectionCounter rejections;
   transport::Writer<msg::PolicyWeights> weights_writer;  // weights thread only
+  const common::IdSet admitted;                          // run.actor_ids
 
   // Ingest state: the ingest thread; Checkpoint takes ingest_mu to see it consistent with the
   // buffer.
@@ -203,7 +204,8 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
                                        "updates the schedule allows that are not done yet")),
       reader(participant),
       rejections(std::string(transport::kLabelledTopic)),
-      weights_writer(participant) {
+      weights_writer(participant),
+      admitted(c.run.AdmittedActors()) {
   std::filesystem::create_directories(run_dir);
   const RuntimeInfo runtime = ConfigureRuntime(s.agent.threads, s.agent.blas_threads);
   agent =
@@ -404,6 +406,12 @@ void LearnerService::Impl::Collect() {
 
 void LearnerService::Impl::Ingest(msg::LabelledSegment& seg, double now_s) {
   segments_in.Add();
+  if (!admitted.Contains(seg.actor_id())) {
+    rejections.Count(transport::RejectReason::kForeignWriter,
+                     fmt::format("segment of actor {}, which run.actor_ids '{}' does not admit",
+                                 seg.actor_id(), cfg.run.actor_ids));
+    return;
+  }
   const std::string task = seg.header().task_id().to_string();
   if (task != cfg.run.task) {
     rejections.Count(transport::RejectReason::kUnknownTask,

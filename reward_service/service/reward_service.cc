@@ -149,6 +149,7 @@ struct Service {
   const RewardProcessConfig& cfg;
   const RewardSection& c;
   const Shard shard;
+  const common::IdSet admitted;  // run.actor_ids
   std::shared_ptr<transport::Participant> participant;
   common::MetricsRegistry& registry;
   std::vector<std::unique_ptr<MotionPrior>> priors;
@@ -180,6 +181,7 @@ Service::Service(const RewardProcessConfig& config, std::shared_ptr<transport::P
     : cfg(config),
       c(config.reward),
       shard(ParseShard(config.reward.shard)),
+      admitted(config.run.AdmittedActors()),
       participant(std::move(p)),
       registry(r),
       segments_in(status::StatusCounter(r, names::kSegmentsIn, "segments of this shard received")),
@@ -353,6 +355,13 @@ void Service::TakeLoop() {
                   static_cast<size_t>(c.batch_segments) - taken.size());
     }
     for (auto& s : taken) {
+      if (!admitted.Contains(s.actor_id())) {
+        app_rejections.Count(transport::RejectReason::kForeignWriter,
+                             "segment of actor " + std::to_string(s.actor_id()) +
+                                 ", which run.actor_ids '" + cfg.run.actor_ids +
+                                 "' does not admit");
+        continue;
+      }
       if (s.actor_id() % shard.count != shard.index) {
         other_shard.Add();
         continue;

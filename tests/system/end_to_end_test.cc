@@ -6,14 +6,17 @@
 //     weights of the wrong shape, and then what a hostile member could write: finite but huge
 //     observations (to the reward service and straight to the learner), a segment longer than l_s,
 //     labelled rewards that are not Eq. 7 of their own fields, weights from a learner id nobody
-//     started and a far-future version under the run's learner id; each is rejected, counted
-//     under its reason, visible in `flam-top --once --json`, and the run goes on (updates, weights
-//     versions rising, every process alive);
+//     started and a far-future version under the run's learner id, segments and labelled segments
+//     of 8 actor ids the run did not admit; each is rejected, counted under its reason, visible in
+//     `flam-top --once --json`, and the run goes on (updates, weights versions rising, every
+//     process alive); 2,000 statuses of invented processes leave flam-top showing the run's own
+//     four, alive, with the invented ones marked;
 //  3. kill -9 one actor: the run goes on; the restarted actor gets the newest weights within 2 s of
 //     subscribing and the learner accepts its segments (new episodes of that actor in log.csv).
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <thread>
 
 #include "common/csv.h"
 #include "tests/system/system_run.h"
@@ -33,6 +36,17 @@ bool Trained(const Snapshot& s, int64_t min_actor_version) {
          s.Metric("reward", 0, "segments_in") > 0 && s.Metric("learner", 0, "segments_in") > 0 &&
          s.WeightsVersion("actor", 0) >= min_actor_version &&
          s.WeightsVersion("actor", 1) >= min_actor_version;
+}
+
+// The learner, the reward service and both actors, each alive, and nobody else counted alive.
+void ExpectTheRunsFourProcessesAlive(const Snapshot& s) {
+  EXPECT_EQ(s.alive(), 4u) << s.Dump();
+  for (const auto& [role, id] : {std::pair<std::string, uint32_t>{"learner", 0},
+                                 {"reward", 0},
+                                 {"actor", 0},
+                                 {"actor", 1}}) {
+    EXPECT_TRUE(s.Alive(role, id)) << role << " " << id << " missing:\n" << s.Dump();
+  }
 }
 
 // The largest episode id of `actor` in the learner's log.csv (0 when it has none).
@@ -68,13 +82,7 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
       },
       kWait, &last);
   ASSERT_TRUE(rising.has_value()) << "the actors' weights versions did not rise:\n" << last;
-  EXPECT_EQ(rising->alive(), 4u) << rising->Dump();
-  for (const auto& [role, id] : {std::pair<std::string, uint32_t>{"learner", 0},
-                                 {"reward", 0},
-                                 {"actor", 0},
-                                 {"actor", 1}}) {
-    EXPECT_TRUE(rising->Alive(role, id)) << role << " " << id << " missing:\n" << rising->Dump();
-  }
+  ExpectTheRunsFourProcessesAlive(*rising);
   EXPECT_GT(rising->Metric("reward", 0, "segments_labelled"), 0) << rising->Dump();
   EXPECT_EQ(rising->json()["totals"]["rejected"], 0) << "nothing bad was sent yet";
 
@@ -85,7 +93,9 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
                                       {"hostile-segments", 1},
                                       {"hostile-labelled", 1},
                                       {"foreign-weights", 2},
-                                      {"far-future-weights", 2}}) {
+                                      {"far-future-weights", 2},
+                                      {"unadmitted-segments", 1},
+                                      {"unadmitted-labelled", 1}}) {
     const CommandResult r =
         run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
                     {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind", kind,
@@ -103,7 +113,9 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
                    s.Metric("reward", 0, "rejected.unknown_task", 0) >= 1 &&
                    s.Metric("reward", 0, "rejected.out_of_range", 0) >= 1 &&
                    s.Metric("learner", 0, "rejected.out_of_range", 0) >= 1 &&
-                   s.Metric("learner", 0, "rejected.inconsistent", 0) >= 1;
+                   s.Metric("learner", 0, "rejected.inconsistent", 0) >= 1 &&
+                   s.Metric("reward", 0, "rejected.foreign_writer", 0) >= 8 &&
+                   s.Metric("learner", 0, "rejected.foreign_writer", 0) >= 8;
         for (uint32_t actor : {0u, 1u}) {
           all = all && s.Metric("actor", actor, "rejected.wrong_shape", 0) >= 1 &&
                 s.Metric("actor", actor, "rejected.foreign_writer", 0) >= 1 &&
@@ -113,9 +125,9 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
       },
       kWait, &last);
   ASSERT_TRUE(rejected.has_value()) << "not every bad sample was counted:\n" << last;
-  EXPECT_EQ(rejected->Process("reward", 0)->value("rejected", 0.0), 6.0) << rejected->Dump();
-  EXPECT_EQ(rejected->Process("learner", 0)->value("rejected", 0.0), 2.0) << rejected->Dump();
-  EXPECT_EQ(rejected->json()["totals"]["rejected"], 14.0) << rejected->Dump();
+  EXPECT_EQ(rejected->Process("reward", 0)->value("rejected", 0.0), 14.0) << rejected->Dump();
+  EXPECT_EQ(rejected->Process("learner", 0)->value("rejected", 0.0), 10.0) << rejected->Dump();
+  EXPECT_EQ(rejected->json()["totals"]["rejected"], 30.0) << rejected->Dump();
   EXPECT_EQ(rejected->alive(), 4u) << "no hostile sample ended a process:\n" << rejected->Dump();
   EXPECT_EQ(rejected->Metric("learner", 0, "rejected.unknown_task", 0), 0)
       << "the reward service must stop the unknown task's segment";
@@ -131,6 +143,31 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   ASSERT_TRUE(goes_on.has_value()) << "the run stopped after the bad input:\n" << last;
   EXPECT_LT(goes_on->WeightsVersion("actor", 0), 1'000'000);
   EXPECT_LT(goes_on->WeightsVersion("actor", 1), 1'000'000);
+
+  // Status spam: published (to the actors' learner-status readers) and kept for 30 s, while
+  // flam-top looks at the run.
+  CommandResult spam;
+  std::thread spammer([&] {
+    spam = run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
+                       {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind",
+                        "status-spam", "--readers", "2", "--seconds", "30"},
+                       90s);
+  });
+  // expect 0: each snapshot collects for its whole 2 s, so that it holds the whole flood.
+  const auto spammed = run.WaitFor(
+      0,
+      [&](const Snapshot& s) {
+        return s.json().value("unknown_alive", 0) > 0 &&
+               s.json().value("unknown_dropped", 0) > 1000;
+      },
+      kWait, &last);
+  spammer.join();
+  ASSERT_EQ(spam.exit_code, 0) << spam.output;
+  ASSERT_TRUE(spammed.has_value()) << "flam-top never saw the spam:\n" << last;
+  ExpectTheRunsFourProcessesAlive(*spammed);
+  const nlohmann::json* fake_learner = spammed->Process("learner", 9);
+  ASSERT_NE(fake_learner, nullptr) << spammed->Dump();
+  EXPECT_FALSE(fake_learner->value("member", true));
 
   // 3. kill -9 actor 1, then restart it.
   const uint64_t episodes_before_kill = NewestEpisodeOf(run, 1);

@@ -21,12 +21,20 @@
 //                         (foreign_writer at every actor)
 //   far-future-weights    the same under the run's learner id with version 4294967295
 //                         (out_of_range at every actor that already applied weights)
+// and well-formed samples from actor ids the run did not admit (run.actor_ids):
+//   unadmitted-segments   8 segments of actors 5000-5007 (foreign_writer at the reward service)
+//   unadmitted-labelled   8 labelled segments of actors 5000-5007, R = Eq. 7, straight to the
+//                         learner (foreign_writer)
+//   status-spam           2,000 statuses of invented actors 300-2299 and a "stopping" learner 9
+//                         from host "intruder", kept published for --seconds (flam-top must still
+//                         show the run's own processes first and mark these)
 // Prints "published N" on success; exits 1 when no reader matched within 30 s.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <thread>
 
 #include "idl/transport/transport.h"
 #include "tests/idl/test_samples.h"
@@ -38,8 +46,12 @@ using namespace std::chrono_literals;
 namespace msg = flam::msg;
 namespace transport = flam::transport;
 
-// Foreign actor ids, far from the tests' real actors (0, 1, ...).
-constexpr uint32_t kForeignActor = 900;
+// Actor ids of a hostile member: admitted by the run (run.actor_ids' default 0-255), never started
+// by the tests (0, 1, ...).
+constexpr uint32_t kForeignActor = 200;
+// Ids no run admits.
+constexpr uint32_t kUnadmittedActor = 5000;
+constexpr int kUnadmittedWriters = 8;
 // A weights version no test run reaches, so that an actor would take these weights if it did not
 // check their shape.
 constexpr uint32_t kForeignVersion = 1'000'000;
@@ -87,6 +99,32 @@ std::vector<msg::LabelledSegment> HostileLabelled(const std::string& task) {
   return {huge, forged};
 }
 
+// Well-formed samples of `task` (MakeSegment or MakeLabelled) from kUnadmittedWriters actor ids the
+// run does not admit.
+template <class T, class Make>
+std::vector<T> Unadmitted(const std::string& task, Make make) {
+  std::vector<T> out;
+  for (int i = 0; i < kUnadmittedWriters; ++i) {
+    out.push_back(make(kUnadmittedActor + i, 0, 10, 51, 19));
+    out.back().header().task_id(task);
+  }
+  return out;
+}
+
+std::vector<msg::ProcessStatus> StatusSpam() {
+  std::vector<msg::ProcessStatus> out;
+  for (uint32_t id = 300; id < 2300; ++id) {
+    out.push_back(transport::testing::MakeStatus(id));
+    out.back().host("intruder");
+  }
+  msg::ProcessStatus learner = transport::testing::MakeStatus(9);
+  learner.role("learner");
+  learner.state("stopping");
+  learner.host("intruder");
+  out.push_back(learner);
+  return out;
+}
+
 msg::PolicyWeights Weights(const std::string& task, int obs_dim, int action_dim, uint32_t learner,
                            uint32_t version) {
   const flam::learner::ExportedPolicy exported = flam::testing::TinyExport(obs_dim, action_dim);
@@ -108,8 +146,10 @@ msg::PolicyWeights WrongShapeWeights(const std::string& task) {
 
 template <class T>
 int Publish(std::shared_ptr<transport::Participant> participant, const std::vector<T>& samples,
-            int readers) {
-  transport::Writer<T> writer(std::move(participant));
+            int readers, double linger_s = 0) {
+  transport::TopicSpec spec = transport::DefaultTopic<T>();
+  spec.max_instances = static_cast<int>(samples.size()) + 1;
+  transport::Writer<T> writer(std::move(participant), spec);
   if (!writer.WaitForReaders(readers, 30s)) {
     std::cerr << "foreign_publisher: fewer than " << readers << " reader(s) matched in 30 s\n";
     return 1;
@@ -123,6 +163,7 @@ int Publish(std::shared_ptr<transport::Participant> participant, const std::vect
     return 1;
   }
   std::cout << "published " << samples.size() << std::endl;
+  std::this_thread::sleep_for(std::chrono::duration<double>(linger_s));  // keeps them published
   return 0;
 }
 
@@ -140,9 +181,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"garbage-segments", "unknown-task-segment", "wrong-shape-weights",
                              "hostile-segments", "hostile-labelled", "foreign-weights",
-                             "far-future-weights"}));
+                             "far-future-weights", "unadmitted-segments", "unadmitted-labelled",
+                             "status-spam"}));
   app.add_option("--readers", readers, "readers to wait for before publishing");
   app.add_option("--task", task, "weights and labelled segments: the run's (H1) task");
+  double seconds = 0;
+  app.add_option("--seconds", seconds, "status-spam: seconds to keep the statuses published");
   CLI11_PARSE(app, argc, argv);
   try {
     auto participant = transport::Participant::Create(config);
@@ -152,6 +196,17 @@ int main(int argc, char** argv) {
     }
     if (kind == "hostile-segments") return Publish(participant, HostileSegments(task), readers);
     if (kind == "hostile-labelled") return Publish(participant, HostileLabelled(task), readers);
+    if (kind == "unadmitted-segments") {
+      return Publish(participant,
+                     Unadmitted<msg::TrajectorySegment>(task, transport::testing::MakeSegment),
+                     readers);
+    }
+    if (kind == "unadmitted-labelled") {
+      return Publish(participant,
+                     Unadmitted<msg::LabelledSegment>(task, transport::testing::MakeLabelled),
+                     readers);
+    }
+    if (kind == "status-spam") return Publish(participant, StatusSpam(), readers, seconds);
     // H1: 51 observations, 19 actions (actors/sim/registry.h).
     if (kind == "foreign-weights") {
       return Publish(participant, std::vector{Weights(task, 51, 19, kForeignLearner, 2)}, readers);

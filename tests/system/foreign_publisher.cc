@@ -25,9 +25,9 @@
 //   unadmitted-segments   8 segments of actors 5000-5007 (foreign_writer at the reward service)
 //   unadmitted-labelled   8 labelled segments of actors 5000-5007, R = Eq. 7, straight to the
 //                         learner (foreign_writer)
-//   status-spam           2,000 statuses of invented actors 300-2299 and a "stopping" learner 9
-//                         from host "intruder", kept published for --seconds (flam-top must still
-//                         show the run's own processes first and mark these)
+//   status-spam           2,000 statuses of invented actors 300-2299 from host "intruder" and a
+//                         "stopping" learner 9 from "intruder-2", kept published for --seconds
+//                         (flam-top must still show the run's own processes first and mark these)
 // Prints "published N" on success; exits 1 when no reader matched within 30 s.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -120,7 +120,7 @@ std::vector<msg::ProcessStatus> StatusSpam() {
   msg::ProcessStatus learner = transport::testing::MakeStatus(9);
   learner.role("learner");
   learner.state("stopping");
-  learner.host("intruder");
+  learner.host("intruder-2");  // its own host: kept whatever order the 2,000 others arrive in
   out.push_back(learner);
   return out;
 }

@@ -17,5 +17,7 @@ seed_steps: 5000
 eval_episodes: 3
 threads: 1
 blas_threads: 1
-save_buffer: false
+# A checkpoint every 20k steps with its replay buffer (~40 MB): an interrupted run resumes exactly.
+save_buffer: true
+checkpoint_freq: 20000
 progress_interval: 120

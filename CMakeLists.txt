@@ -9,6 +9,8 @@ option(FLAM_WITH_TORCH "Build the libtorch components (learner/, reward_service/
 option(FLAM_BUILD_TESTS "Build the tests under tests/" ON)
 option(FLAM_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(FLAM_WERROR "Treat compiler warnings as errors" OFF)
+option(FLAM_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FLAM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; implies FLAM_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +22,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FlamSanitizers)
 include(FlamDependencies)
 include(FlamTargets)
 
@@ -27,7 +30,7 @@ include(FlamTargets)
 # the build that made the executable, or under $FLAM_DATA_DIR (see common/data_path.h).
 set(FLAM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-if(FLAM_BUILD_TESTS)
+if(FLAM_BUILD_TESTS OR FLAM_FUZZ)
   enable_testing()
 endif()
 
@@ -49,4 +52,7 @@ if(FLAM_BUILD_BENCH)
 endif()
 if(FLAM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(FLAM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

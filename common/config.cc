@@ -127,7 +127,12 @@ namespace flam::common {
 void YamlLoader::Finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw ConfigError("config section '" + (path_.empty() ? std::string("<root>") : path_) +
+                        "' has a key that is not a plain name (line " +
+                        std::to_string(kv.first.Mark().line + 1) + ")");
+    }
+    const std::string key = kv.first.Scalar();
     if (claimed_.count(key)) continue;
     std::string list;
     for (const auto& k : claimed_) list += (list.empty() ? "" : ", ") + k;

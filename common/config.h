@@ -387,8 +387,12 @@ void ApplyOverride(C& cfg, std::string_view assignment) {
 template <class C>
 void LoadConfigFromNode(C& cfg, const YAML::Node& root, const std::vector<std::string>& overrides) {
   YamlLoader loader(root, "");
-  cfg.Visit(loader);
-  loader.Finish();
+  try {
+    cfg.Visit(loader);
+    loader.Finish();
+  } catch (const YAML::Exception& e) {  // a document yaml-cpp parsed but cannot walk as keys
+    throw ConfigError(std::string("config is not a mapping of keys to values: ") + e.what());
+  }
   for (const auto& o : overrides) ApplyOverride(cfg, o);
   Validator validator;
   cfg.Visit(validator);

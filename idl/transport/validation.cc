@@ -275,6 +275,13 @@ std::optional<Rejection> Validate(const msg::PolicyWeights& s, const SampleLimit
   if (auto r = CheckFinite("data", Span(s.data()))) return r;
   if (auto r = CheckMagnitude("data", Span(s.data()), limits.max_abs_weight, "max_abs_weight"))
     return r;
+  // A NUL would end the JSON early for the parser (what follows it is never read) and does not
+  // survive re-serialization: not text.
+  if (const size_t nul = s.model_spec().find('\0'); nul != std::string::npos) {
+    return Reject(
+        RejectReason::kBadField,
+        fmt::format("model_spec holds a NUL byte at offset {} of {}", nul, s.model_spec().size()));
+  }
   const auto spec = nlohmann::json::parse(s.model_spec(), nullptr, /*allow_exceptions=*/false);
   if (!spec.is_object()) {
     return Reject(RejectReason::kBadField,

@@ -110,6 +110,13 @@ std::optional<std::string> CheckpointStore::Verify(const std::filesystem::path& 
     std::string sum, name;
     uint64_t size = 0;
     if (!(f >> sum >> size >> name)) return "MANIFEST has a malformed line";
+    // A plain file name of this directory: no path (a "/" or an absolute name would read files
+    // elsewhere), no NUL (the OS would see a shorter name than the manifest vouches for).
+    if (name.find_first_of(std::string_view("/\0", 2)) != std::string::npos || name == "." ||
+        name == "..") {
+      return "MANIFEST names '" + name.substr(0, name.find('\0')) +
+             "...', which is not a file name of the checkpoint directory";
+    }
     const auto path = dir / name;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return name + " is missing";

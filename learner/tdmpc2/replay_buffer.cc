@@ -439,7 +439,9 @@ void ReplayBuffer::Load(const std::filesystem::path& path) {
         key.env = r.Get<uint64_t>();
         key.episode = r.Get<uint64_t>();
         const auto steps = r.Get<int64_t>();
-        if (steps < 1 || steps + 1 > capacity_) r.Fail("an open episode has a bad length");
+        // steps >= capacity_, not steps + 1 > capacity_: a forged INT64_MAX must not overflow
+        // (found by tests/fuzz/replay_fuzzer).
+        if (steps < 1 || steps >= capacity_) r.Fail("an open episode has a bad length");
         scratch.resize(std::max((steps + 1) * o, steps * a));
         r.Raw(scratch.data(), (steps + 1) * o * sizeof(float));
         r.Raw(scratch.data(), steps * a * sizeof(float));

@@ -53,6 +53,20 @@ TEST(ConfigTest, YamlValuesAndOverridesApplyInOrder) {
   EXPECT_EQ(cfg.planner.dims, (std::vector<int>{8, 16}));
 }
 
+// Found by tests/fuzz/run_file_fuzzer: a YAML complex key ("? ...") ended the process with
+// yaml-cpp's bad_conversion instead of a ConfigError.
+TEST(ConfigTest, AKeyThatIsNotAPlainNameIsAConfigError) {
+  TestConfig cfg;
+  for (const char* text : {"?\n:", "? [a, b]\n: 3\n", "planner:\n  ? {x: 1}\n  : 2\n"}) {
+    try {
+      LoadConfigFromString(cfg, text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("not a plain name")) << text;
+    }
+  }
+}
+
 TEST(ConfigTest, UnknownKeyIsAnErrorNamingTheKey) {
   TestConfig cfg;
   try {

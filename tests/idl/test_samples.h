@@ -2,8 +2,12 @@
 // sides build the same sample from the same arguments, so the reader can check field by field.
 #pragma once
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "idl/messages.h"
 #include "idl/transport/transport.h"
@@ -41,5 +45,19 @@ float WeightValue(uint32_t version, size_t i);
 TransportConfig TestConfig(std::string_view dds, std::string_view run);
 std::string UniqueRunName(std::string_view test_name);
 inline constexpr int kTestDomain = 91;
+
+// `in` as XCDR1 with its encapsulation header, as a reader receives it (the wire format both
+// vendors share).
+template <class T>
+std::vector<char> SerializeCdr(const T& in) {
+  std::vector<char> bytes(T::getCdrSerializedSize(in) + 4);
+  eprosima::fastcdr::FastBuffer buffer(bytes.data(), bytes.size());
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                             eprosima::fastcdr::Cdr::DDS_CDR);
+  cdr.serialize_encapsulation();
+  in.serialize(cdr);
+  bytes.resize(cdr.getSerializedDataLength());
+  return bytes;
+}
 
 }  // namespace flam::transport::testing

@@ -158,6 +158,9 @@ TEST(ValidationTest, BadFieldsAreRejected) {
   EXPECT_EQ(ReasonOf(spec), RejectReason::kBadField);
   spec.model_spec("[1, 2]");
   EXPECT_EQ(ReasonOf(spec), RejectReason::kBadField);
+  // Found by tests/fuzz/wire_fuzzer: JSON followed by a NUL and anything parsed as the JSON alone.
+  spec.model_spec(std::string("{\"latent_dim\": 5}\0garbage", 25));
+  EXPECT_EQ(ReasonOf(spec), RejectReason::kBadField);
   auto role = MakeStatus(1);
   role.role("robot");
   EXPECT_EQ(ReasonOf(role), RejectReason::kBadField);

@@ -1,7 +1,5 @@
 #include "idl/transport/cyclone/convert.h"
 
-#include <fastcdr/Cdr.h>
-#include <fastcdr/FastBuffer.h>
 #include <gtest/gtest.h>
 
 #include "tests/idl/test_samples.h"
@@ -14,23 +12,9 @@ using testing::MakeSegment;
 using testing::MakeStatus;
 using testing::MakeWeights;
 
-// `in` as XCDR1 with its encapsulation header, as a Cyclone reader holds it (the wire format both
-// vendors share; the Cyclone-written direction runs in transport_test's vendor pairs).
-template <class T>
-std::vector<char> Serialize(const T& in) {
-  std::vector<char> bytes(T::getCdrSerializedSize(in) + 4);
-  eprosima::fastcdr::FastBuffer buffer(bytes.data(), bytes.size());
-  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
-                             eprosima::fastcdr::Cdr::DDS_CDR);
-  cdr.serialize_encapsulation();
-  in.serialize(cdr);
-  bytes.resize(cdr.getSerializedDataLength());
-  return bytes;
-}
-
 template <class T>
 T RoundTrip(const T& in) {
-  const auto bytes = Serialize(in);
+  const auto bytes = testing::SerializeCdr(in);
   T out;
   const auto error = FromCdr(std::span<const char>(bytes), out);
   EXPECT_FALSE(error) << *error;
@@ -49,7 +33,7 @@ TEST(ConvertTest, EveryMessageTypeDeserializesFromItsCdr) {
 }
 
 TEST(ConvertTest, TruncatedOrEmptyCdrIsAnErrorNotACrash) {
-  const auto bytes = Serialize(MakeSegment(2, 5, 3, 4, 2));
+  const auto bytes = testing::SerializeCdr(MakeSegment(2, 5, 3, 4, 2));
   for (size_t keep : {size_t{0}, size_t{3}, size_t{4}, bytes.size() / 2, bytes.size() - 1}) {
     msg::TrajectorySegment out;
     const auto error = FromCdr(std::span<const char>(bytes.data(), keep), out);

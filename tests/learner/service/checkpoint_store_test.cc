@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cinttypes>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
+#include "common/checksum.h"
 #include "tests/learner/service/test_dir.h"
 
 namespace flam::learner {
@@ -80,6 +83,30 @@ TEST_F(CheckpointStoreTest, ADamagedNewestCheckpointIsSkippedForTheNewestIntactO
   ASSERT_TRUE(store.NewestIntact().has_value());
   EXPECT_EQ(ReadFile(*store.NewestIntact()), "first state");
   EXPECT_EQ(*store.Newest(), second) << "damaged, but still the newest complete directory";
+}
+
+// Found by tests/fuzz/checkpoint_fuzzer: a manifest line naming "state.txt\0/x" verified, the OS
+// seeing "state.txt". A manifest vouches only for plain file names of its own directory.
+TEST_F(CheckpointStoreTest, AManifestNamingAPathOrANulIsRefused) {
+  CheckpointStore store(dir_, 2);
+  const fs::path good = store.Write([](const fs::path& tmp) { WriteFile(tmp, "x"); });
+  std::ifstream in(good / kCheckpointManifest);
+  const std::string manifest(std::istreambuf_iterator<char>(in), {});
+  const std::string line = manifest.substr(0, manifest.find('\n'));  // "<sum> <size> state.txt"
+  std::ofstream(tmp_.path() / "outside.txt") << "x";
+  const std::string sum = line.substr(0, line.find(' '));
+  for (const std::string& name :
+       {std::string("state.txt\0/x", 11), std::string("../../outside.txt"),
+        (tmp_.path() / "outside.txt").string()}) {
+    const std::string body = sum + " 1 " + name + "\n";
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016" PRIx64, common::Fnv1a64Of(body.data(), body.size()));
+    std::ofstream(good / kCheckpointManifest, std::ios::trunc)
+        << body << "manifest " << hex << "\n";
+    const auto why = CheckpointStore::Verify(good);
+    ASSERT_TRUE(why.has_value()) << name;
+    EXPECT_NE(why->find("not a file name of the checkpoint directory"), std::string::npos) << *why;
+  }
 }
 
 TEST_F(CheckpointStoreTest, TruncatedEmptyOrEditedCheckpointsFailVerification) {

@@ -3,9 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+
+#include "common/checksum.h"
 
 namespace flam::learner {
 namespace {
@@ -292,6 +295,36 @@ TEST(ReplayBufferTest, CorruptTruncatedForeignOrMismatchedFilesAreClearErrors) {
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("obs_dim")));
   std::filesystem::remove(path);
   expect_unchanged_after("cannot open");
+}
+
+// Found by tests/fuzz/replay_fuzzer: an open episode of INT64_MAX steps overflowed the length
+// check (undefined behaviour) instead of failing it, in a file whose checksum is right.
+TEST(ReplayBufferTest, AForgedOpenEpisodeLengthIsAClearError) {
+  const auto path = TempPath("flam_replay_forged");
+  const Episode e = MakeEpisode(4, 20);
+  ReplayBuffer a(kObs, kAct, 100, kH);
+  ASSERT_EQ(a.Append(Piece(e, {1, 2, 3}, 0, 10)), AppendStatus::kAppended);
+  a.Save(path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // magic 8, version/obs/action/horizon 4 each, episodes 8 (= 0), open episodes 8, key 3 x 8.
+  constexpr size_t kStepsAt = 8 + 4 * 4 + 8 + 8 + 3 * 8;
+  int64_t steps = 0;
+  std::memcpy(&steps, bytes.data() + kStepsAt, sizeof steps);
+  ASSERT_EQ(steps, 10) << "the file layout changed; update kStepsAt";
+  steps = INT64_MAX;
+  std::memcpy(bytes.data() + kStepsAt, &steps, sizeof steps);
+  const uint64_t sum = common::Fnv1a64Of(bytes.data(), bytes.size() - 8);
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  ReplayBuffer b(kObs, kAct, 100, kH);
+  EXPECT_THAT([&] { b.Load(path); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("bad length")));
+  EXPECT_EQ(b.Stats().open_episodes, 0);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

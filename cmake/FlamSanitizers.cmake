@@ -17,4 +17,13 @@ if(FLAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
                       -g)
   add_link_options(-fsanitize=address,undefined)
+  # The runtimes' default options, linked into every executable (flam_executable, flam_test).
+  add_library(flam_sanitizer_options OBJECT ${CMAKE_CURRENT_LIST_DIR}/sanitizer_options.cc)
 endif()
+
+# flam_sanitizer_defaults(<target>): links the defaults into an executable of a sanitized build.
+function(flam_sanitizer_defaults target)
+  if(TARGET flam_sanitizer_options)
+    target_link_libraries(${target} PRIVATE flam_sanitizer_options)
+  endif()
+endfunction()

@@ -20,6 +20,7 @@ function(flam_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   flam_warnings(${name})
+  flam_sanitizer_defaults(${name})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   add_test(NAME fuzz.${name}
     COMMAND ${name} -max_total_time=${FLAM_FUZZ_SECONDS} -rss_limit_mb=${FLAM_FUZZ_RSS_MB}

@@ -9,6 +9,7 @@ add_executable(transport_peer transport_peer.cc)
 target_link_libraries(transport_peer PRIVATE flam_transport_test_support CLI11::CLI11)
 set_target_properties(transport_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 flam_warnings(transport_peer)
+flam_sanitizer_defaults(transport_peer)
 
 flam_test(idl_unit_tests
   SOURCES

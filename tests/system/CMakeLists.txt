@@ -7,6 +7,7 @@ target_link_libraries(foreign_publisher PRIVATE
   flam_transport_test_support flam_process_test_support CLI11::CLI11)
 set_target_properties(foreign_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 flam_warnings(foreign_publisher)
+flam_sanitizer_defaults(foreign_publisher)
 
 add_library(flam_system_test_support STATIC system_run.cc)
 target_include_directories(flam_system_test_support PUBLIC ${PROJECT_SOURCE_DIR})

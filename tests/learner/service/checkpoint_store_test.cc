@@ -98,7 +98,8 @@ TEST_F(CheckpointStoreTest, AManifestNamingAPathOrANulIsRefused) {
   for (const std::string& name :
        {std::string("state.txt\0/x", 11), std::string("../../outside.txt"),
         (tmp_.path() / "outside.txt").string()}) {
-    const std::string body = sum + " 1 " + name + "\n";
+    std::string body = sum;
+    body.append(" 1 ").append(name).append("\n");
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016" PRIx64, common::Fnv1a64Of(body.data(), body.size()));
     std::ofstream(good / kCheckpointManifest, std::ios::trunc)

@@ -317,4 +317,12 @@ std::optional<Rejection> Validate(const msg::ProcessStatus& s, const SampleLimit
   return CheckFinite("recent_returns", Span(s.recent_returns()));
 }
 
+std::optional<Rejection> CheckAdmitted(uint32_t actor_id, const common::IdSet& admitted,
+                                       std::string_view actor_ids) {
+  if (admitted.Contains(actor_id)) return std::nullopt;
+  return Reject(RejectReason::kForeignWriter,
+                fmt::format("segment of actor {}, which run.actor_ids '{}' does not admit",
+                            actor_id, actor_ids));
+}
+
 }  // namespace flam::transport

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "common/config.h"
+#include "common/id_set.h"
 #include "idl/messages.h"
 
 namespace flam::transport {
@@ -94,5 +95,11 @@ std::optional<Rejection> Validate(const msg::PolicyWeights& sample,
                                   const SampleLimits& limits = {});
 std::optional<Rejection> Validate(const msg::ProcessStatus& sample,
                                   const SampleLimits& limits = {});
+
+// Admission of a segment's writer: nullopt when the run's admitted actor ids (`admitted`, parsed
+// from run.actor_ids = `actor_ids`) hold `actor_id`, else foreign_writer. Every segment reader
+// (reward service, learner) asks this before anything else.
+std::optional<Rejection> CheckAdmitted(uint32_t actor_id, const common::IdSet& admitted,
+                                       std::string_view actor_ids);
 
 }  // namespace flam::transport

@@ -406,10 +406,8 @@ void LearnerService::Impl::Collect() {
 
 void LearnerService::Impl::Ingest(msg::LabelledSegment& seg, double now_s) {
   segments_in.Add();
-  if (!admitted.Contains(seg.actor_id())) {
-    rejections.Count(transport::RejectReason::kForeignWriter,
-                     fmt::format("segment of actor {}, which run.actor_ids '{}' does not admit",
-                                 seg.actor_id(), cfg.run.actor_ids));
+  if (auto r = transport::CheckAdmitted(seg.actor_id(), admitted, cfg.run.actor_ids)) {
+    rejections.Count(r->reason, r->detail);
     return;
   }
   const std::string task = seg.header().task_id().to_string();

@@ -355,11 +355,8 @@ void Service::TakeLoop() {
                   static_cast<size_t>(c.batch_segments) - taken.size());
     }
     for (auto& s : taken) {
-      if (!admitted.Contains(s.actor_id())) {
-        app_rejections.Count(transport::RejectReason::kForeignWriter,
-                             "segment of actor " + std::to_string(s.actor_id()) +
-                                 ", which run.actor_ids '" + cfg.run.actor_ids +
-                                 "' does not admit");
+      if (auto r = transport::CheckAdmitted(s.actor_id(), admitted, cfg.run.actor_ids)) {
+        app_rejections.Count(r->reason, r->detail);
         continue;
       }
       if (s.actor_id() % shard.count != shard.index) {

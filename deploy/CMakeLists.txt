@@ -6,3 +6,9 @@ flam_library(flam_monitor
 flam_executable(flam-top
   SOURCES monitor/flam_top_main.cc
   DEPS flam_monitor flam_transport flam_common)
+
+# flam-security reads certificates with OpenSSL's libcrypto (libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+flam_executable(flam-security
+  SOURCES security/flam_security_main.cc
+  DEPS flam_transport flam_common OpenSSL::Crypto)

@@ -10,6 +10,9 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev
   # DDS: Fast DDS (C++) and Cyclone DDS (C) with their code generators and tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools cyclonedds-dev cyclonedds-tools
+  # DDS-Security (docs/security.md): Cyclone's plugins, openssl for a run's CAs and certificates,
+  # libcrypto for flam-security
+  libddsc0debian openssl libssl-dev
   # simulation, math, learning (libtorch is only fast with an optimized BLAS)
   libmujoco-dev libeigen3-dev libtorch-dev libopenblas0-openmp
   # small libraries

@@ -54,6 +54,7 @@ flam_library(flam_transport
     transport/transport.cc
     transport/topics.cc
     transport/validation.cc
+    transport/security.cc
     transport/host_network.cc
     transport/fastdds/participant_qos.cc
     transport/fastdds/fastdds_backend.cc
@@ -69,6 +70,18 @@ flam_library(flam_transport
   PRIVATE_DEPS
     fastrtps CycloneDDS::ddsc nlohmann_json::nlohmann_json
 )
+
+# Cyclone's DDS-Security plugins (Debian: libddsc0debian puts them in a folder of their own); the
+# Cyclone backend names them by path when transport.security.enable is set (docs/security.md).
+find_library(FLAM_CYCLONE_SECURITY_AUTH NAMES dds_security_auth PATH_SUFFIXES libddsc0debian)
+set(FLAM_CYCLONE_SECURITY_DIR "")
+if(FLAM_CYCLONE_SECURITY_AUTH)
+  get_filename_component(FLAM_CYCLONE_SECURITY_DIR ${FLAM_CYCLONE_SECURITY_AUTH} DIRECTORY)
+else()
+  message(STATUS "Cyclone DDS security plugins not found: secure runs need dds=fastdds")
+endif()
+set_property(SOURCE transport/cyclone/cyclone_backend.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  FLAM_CYCLONE_SECURITY_DIR="${FLAM_CYCLONE_SECURITY_DIR}")
 
 # flam_status: the ProcessStatus publisher every process runs (idl/status/).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/status/CMakeLists.txt)

@@ -129,7 +129,13 @@ void ValidateTransportConfig(const TransportConfig& config) {
         "process between two announcements)",
         config.announce_ms, config.lease_ms));
   }
+  CheckSecurityFiles(config.security);
   if (!config.discovery_server.empty()) {
+    if (config.security.enable) {
+      throw TransportError(
+          "transport.discovery_server with transport.security.enable: a discovery server takes no "
+          "part in DDS-Security here; with security use transport.peers or multicast");
+    }
     if (vendor != Vendor::kFastDds) {
       throw TransportError(fmt::format(
           "transport.discovery_server '{}': a discovery server is Fast DDS only; with dds=cyclone "

@@ -19,6 +19,7 @@
 
 #include "common/config.h"
 #include "idl/messages.h"
+#include "idl/transport/security.h"
 #include "idl/transport/topics.h"
 #include "idl/transport/validation.h"
 
@@ -75,6 +76,8 @@ struct TransportConfig {
   // What every reader accepts beyond the schema (validation.h); limits.segment_steps is the run's
   // l_s, copied in by each process (ForRun).
   SampleLimits limits;
+  // DDS-Security (off by default; docs/security.md).
+  SecurityConfig security;
 
   template <class V>
   void Visit(V& v) {
@@ -109,6 +112,7 @@ struct TransportConfig {
             "Fast DDS: size of each process's shared-memory segment (MB)",
             common::Range<int>{1, 2047});
     v.Section("limits", limits);
+    v.Section("security", security);
   }
 };
 

@@ -31,6 +31,18 @@ target_compile_definitions(idl_transport_tests PRIVATE
   FLAM_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>")
 add_dependencies(idl_transport_tests transport_peer)
 
+# DDS-Security (docs/security.md): the PKI is made by the launcher's script with openssl.
+flam_test(idl_secure_transport_tests
+  SOURCES secure_transport_test.cc
+  DEPS flam_transport_test_support
+  LABELS dds
+  TIMEOUT 600)
+target_compile_definitions(idl_secure_transport_tests PRIVATE
+  FLAM_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>"
+  FLAM_SECURITY_TOOL="$<TARGET_FILE:flam-security>"
+  FLAM_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/pki.sh")
+add_dependencies(idl_secure_transport_tests transport_peer flam-security)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/status/CMakeLists.txt)
   add_subdirectory(status)
 endif()

@@ -152,6 +152,16 @@ TransportConfig TestConfig(std::string_view dds, std::string_view run) {
   return config;
 }
 
+void ApplyTransportOverrides(TransportConfig& config, const std::vector<std::string>& sets) {
+  constexpr std::string_view kPrefix = "transport.";
+  for (std::string_view set : sets) {
+    if (set.starts_with(kPrefix)) set.remove_prefix(kPrefix.size());
+    common::ApplyOverride(config, set);
+  }
+  common::Validator validator;
+  config.Visit(validator);
+}
+
 std::string UniqueRunName(std::string_view test_name) {
   // The pid survives a long test name, and 6 characters are left for a suffix ("-other").
   std::string name = fmt::format("t-{}-{}", test_name.substr(0, 48), getpid());

@@ -44,6 +44,8 @@ float WeightValue(uint32_t version, size_t i);
 // Fast DDS with transport.shared_memory on.
 TransportConfig TestConfig(std::string_view dds, std::string_view run);
 std::string UniqueRunName(std::string_view test_name);
+// Applies "transport.key=value" (or "key=value") overrides to `config`, as a process's --set does.
+void ApplyTransportOverrides(TransportConfig& config, const std::vector<std::string>& sets);
 inline constexpr int kTestDomain = 91;
 
 // `in` as XCDR1 with its encapsulation header, as a reader receives it (the wire format both

@@ -219,6 +219,34 @@ void Malformed(const std::shared_ptr<Participant>& p) {
   Linger();
 }
 
+// One valid sample on `topic` (segments | labelled | weights | status), for the DDS-Security tests
+// (tests/idl/secure_transport_test.cc): says "unmatched" and lingers when no reader matched within
+// `match_timeout`, else "done" once the reader acknowledged it.
+void Publish(const std::shared_ptr<Participant>& p, std::string_view topic,
+             std::chrono::seconds match_timeout) {
+  const auto publish = [&](auto writer, auto sample) {
+    if (!writer.WaitForReaders(1, match_timeout)) {
+      Say("unmatched");
+      Linger();
+      return;
+    }
+    WriteOrFail(writer, sample, topic);
+    if (!writer.WaitForAcknowledgments(kAckTimeout)) throw Failure("not acknowledged");
+    Linger();
+  };
+  if (topic == "segments") {
+    publish(Writer<msg::TrajectorySegment>(p), MakeSegment(0, 0, 5, 4, 2));
+  } else if (topic == "labelled") {
+    publish(Writer<msg::LabelledSegment>(p), MakeLabelled(0, 0));
+  } else if (topic == "weights") {
+    publish(Writer<msg::PolicyWeights>(p), MakeWeights(1, 1000));
+  } else if (topic == "status") {
+    publish(Writer<msg::ProcessStatus>(p), MakeStatus(0));
+  } else {
+    throw Failure(fmt::format("unknown topic {}", topic));
+  }
+}
+
 int Main(int argc, char** argv) {
   CLI::App app("transport test peer");
   std::string dds = "fastdds";
@@ -233,6 +261,12 @@ int Main(int argc, char** argv) {
   app.add_option("--scenario", scenario)->required();
   app.add_option("--count", count);
   app.add_option("--actors", actors);
+  std::vector<std::string> sets;
+  std::string topic = "segments";
+  int match_timeout_s = 60;
+  app.add_option("--set", sets, "transport config override (e.g. transport.security.enable=true)");
+  app.add_option("--topic", topic, "publish: the topic");
+  app.add_option("--match-timeout-s", match_timeout_s, "publish: seconds to wait for a reader");
   CLI11_PARSE(app, argc, argv);
   common::InitLogging("transport-peer", "warn");
   common::InstallShutdownHandlers();
@@ -240,6 +274,7 @@ int Main(int argc, char** argv) {
   try {
     TransportConfig config = TestConfig(dds, run);
     config.discovery_server = discovery_server;
+    ApplyTransportOverrides(config, sets);
     participant = Participant::Create(config);
     if (scenario == "roundtrip") {
       RoundTrip(participant);
@@ -253,11 +288,14 @@ int Main(int argc, char** argv) {
       BackPressure(participant, count);
     } else if (scenario == "malformed") {
       Malformed(participant);
+    } else if (scenario == "publish") {
+      Publish(participant, topic, std::chrono::seconds(match_timeout_s));
     } else {
       throw Failure("unknown scenario " + scenario);
     }
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", scenario, e.what());
+    Say(fmt::format("error {}", e.what()));
     return 2;
   }
   return 0;

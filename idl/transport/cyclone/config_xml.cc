@@ -34,9 +34,10 @@ std::string MakeConfigXml(const TransportConfig& config, const ConfigXmlOptions&
       throw TransportError(fmt::format(
           "Cyclone trace file '{}': the path must not contain < > & \" or '", options.trace_file));
     }
-    tracing =
-        fmt::format("<Tracing><Category>config</Category><OutputFile>{}</OutputFile></Tracing>",
-                    options.trace_file);
+    tracing = fmt::format(
+        "<Tracing><Category>${{FLAM_CYCLONE_TRACE_CATEGORIES:-config}}</Category><OutputFile>{}</"
+        "OutputFile></Tracing>",
+        options.trace_file);
   }
   return fmt::format(
       "<CycloneDDS><Domain id=\"any\">"

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -29,6 +30,15 @@ dds_entity_t Check(dds_entity_t rc, std::string_view what) {
     throw TransportError(fmt::format("Cyclone DDS: {} failed: {}", what, dds_strretcode(rc)));
   }
   return rc;
+}
+
+// Check for entities DDS-Security may refuse: the error then says which permissions to look at.
+dds_entity_t CheckAllowed(dds_entity_t rc, std::string_view what, const SecurityConfig& security) {
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    throw TransportError(fmt::format("Cyclone DDS: {} failed: {}{}", what, dds_strretcode(rc),
+                                     DeniedHint(security)));
+  }
+  return Check(rc, what);
 }
 
 void DeleteEntity(dds_entity_t entity, std::string_view what) {
@@ -107,6 +117,42 @@ class Qos {
  private:
   dds_qos_t* qos_;
 };
+
+// DDS-Security with Cyclone's builtin plugins (docs/security.md): the plugin libraries and the
+// files of `security` as participant properties. The plugins are found at build time
+// (FLAM_CYCLONE_SECURITY_DIR, idl/CMakeLists.txt).
+void ApplySecurity(const Qos& qos, const SecurityConfig& security) {
+  if (!security.enable) return;
+  const std::string dir = FLAM_CYCLONE_SECURITY_DIR;
+  if (dir.empty()) {
+    throw TransportError(
+        "transport.security.enable with dds=cyclone: Cyclone's security plugins "
+        "(libdds_security_auth.so, _ac, _crypto; Debian package libddsc0debian) were not found "
+        "when this program was built; install them and rebuild, or use dds=fastdds");
+  }
+  const auto set = [&](const char* name, const std::string& value) {
+    dds_qset_prop(qos.get(), name, value.c_str());
+  };
+  const auto plugin = [&](std::string_view kind, std::string_view library, std::string_view init,
+                          std::string_view finalize) {
+    set(fmt::format("dds.sec.{}.library.path", kind).c_str(),
+        fmt::format("{}/libdds_security_{}.so", dir, library));
+    set(fmt::format("dds.sec.{}.library.init", kind).c_str(), std::string(init));
+    set(fmt::format("dds.sec.{}.library.finalize", kind).c_str(), std::string(finalize));
+  };
+  plugin("auth", "auth", "init_authentication", "finalize_authentication");
+  plugin("access", "ac", "init_access_control", "finalize_access_control");
+  plugin("crypto", "crypto", "init_crypto", "finalize_crypto");
+  const auto file = [](const std::string& path) {
+    return "file:" + std::filesystem::absolute(path).string();
+  };
+  set("dds.sec.auth.identity_ca", file(security.identity_ca));
+  set("dds.sec.auth.identity_certificate", file(security.certificate));
+  set("dds.sec.auth.private_key", file(security.private_key));
+  set("dds.sec.access.permissions_ca", file(security.permissions_ca));
+  set("dds.sec.access.governance", file(security.governance));
+  set("dds.sec.access.permissions", file(security.permissions));
+}
 
 // Endpoint QoS of `spec` with the given history side (writer or reader).
 void ApplySpec(const Qos& qos, const TopicSpec& spec, History kind, int depth) {
@@ -264,15 +310,23 @@ class CycloneParticipant final : public ParticipantImpl {
     options.rmem_max = ReadRmemMax();
     options.wmem_max = ReadWmemMax();
     // Developer aid: FLAM_CYCLONE_TRACE=<path> makes Cyclone write the configuration it actually
-    // uses to <path>.<pid> (DDS.md §2: the way to check that a setting took effect).
+    // uses to <path>.<pid> (DDS.md §2: the way to check that a setting took effect), and with
+    // FLAM_CYCLONE_TRACE_CATEGORIES=trace everything it does (DDS-Security handshakes included).
     if (const char* trace = std::getenv("FLAM_CYCLONE_TRACE"); trace != nullptr && *trace != '\0') {
       options.trace_file = fmt::format("{}.{}", trace, getpid());
     }
     DomainRegistry::Get().Acquire(config.domain, cyclone::MakeConfigXml(config, options));
     try {
-      participant_ = Check(
-          dds_create_participant(static_cast<dds_domainid_t>(config.domain), nullptr, nullptr),
-          fmt::format("create_participant on domain {}", config.domain));
+      Qos participant_qos;
+      ApplySecurity(participant_qos, config.security);
+      const dds_entity_t participant = dds_create_participant(
+          static_cast<dds_domainid_t>(config.domain), participant_qos.get(), nullptr);
+      if (participant < 0) {
+        throw TransportError(
+            fmt::format("Cyclone DDS: create_participant on domain {} failed: {}{}", config.domain,
+                        dds_strretcode(participant), RefusedHint(config.security)));
+      }
+      participant_ = participant;
       Qos qos;
       const char* partition = config.run.c_str();
       dds_qset_partition(qos.get(), 1, &partition);
@@ -323,9 +377,9 @@ class CycloneParticipant final : public ParticipantImpl {
 
 template <class T>
 dds_entity_t CreateTopic(const CycloneParticipant& participant, const TopicSpec& spec) {
-  return Check(dds_create_topic(participant.participant(), CType<T>::Descriptor(),
-                                spec.name.c_str(), nullptr, nullptr),
-               fmt::format("create_topic {}", spec.name));
+  return CheckAllowed(dds_create_topic(participant.participant(), CType<T>::Descriptor(),
+                                       spec.name.c_str(), nullptr, nullptr),
+                      fmt::format("create_topic {}", spec.name), participant.config().security);
 }
 
 template <class T>
@@ -340,7 +394,8 @@ CycloneWriter<T>::CycloneWriter(CycloneParticipant& participant, const TopicSpec
   dds_delete_listener(listener);
   if (writer_ < 0) {
     DeleteEntity(topic_, "topic " + topic_name_);
-    Check(writer_, fmt::format("create_writer on {}", spec.name));
+    CheckAllowed(writer_, fmt::format("create_writer on {}", spec.name),
+                 participant.config().security);
   }
 }
 
@@ -355,7 +410,8 @@ CycloneReader<T>::CycloneReader(CycloneParticipant& participant, const TopicSpec
     dds_lset_subscription_matched(listener, &CycloneReader::OnMatched);
     reader_ = dds_create_reader(participant.subscriber(), topic_, qos.get(), listener);
     dds_delete_listener(listener);
-    Check(reader_, fmt::format("create_reader on {}", spec.name));
+    CheckAllowed(reader_, fmt::format("create_reader on {}", spec.name),
+                 participant.config().security);
     const dds_entity_t any_sample =
         Check(dds_create_readcondition(reader_, DDS_ANY_STATE), "create_readcondition");
     guard_ = Check(dds_create_guardcondition(participant.participant()), "create_guardcondition");

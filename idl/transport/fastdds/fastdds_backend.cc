@@ -201,8 +201,8 @@ class FastDdsParticipant final : public ParticipantImpl {
     if (participant_ == nullptr) {
       throw TransportError(fmt::format(
           "Fast DDS could not create a participant on domain {} (interface '{}'); see its log "
-          "above",
-          config.domain, config.interface));
+          "above{}",
+          config.domain, config.interface, RefusedHint(config.security)));
     }
     try {
       RegisterType<msg::TrajectorySegment>();
@@ -327,8 +327,10 @@ FastDdsWriter<T>::FastDdsWriter(FastDdsParticipant& participant, const TopicSpec
                                                         dds::StatusMask::publication_matched());
   if (writer_ == nullptr) {
     participant_.ReleaseTopic(topic_name_);
-    throw TransportError(fmt::format(
-        "Fast DDS could not create a writer on {} (QoS rejected; see its log)", spec.name));
+    throw TransportError(
+        fmt::format("Fast DDS could not create a writer on {} (QoS rejected; see its "
+                    "log){}",
+                    spec.name, DeniedHint(participant_.config().security)));
   }
 }
 
@@ -354,8 +356,10 @@ FastDdsReader<T>::FastDdsReader(FastDdsParticipant& participant, const TopicSpec
   reader_ = participant_.subscriber()->create_datareader(topic_, qos, this, mask);
   if (reader_ == nullptr) {
     participant_.ReleaseTopic(topic_name_);
-    throw TransportError(fmt::format(
-        "Fast DDS could not create a reader on {} (QoS rejected; see its log)", spec.name));
+    throw TransportError(
+        fmt::format("Fast DDS could not create a reader on {} (QoS rejected; see its "
+                    "log){}",
+                    spec.name, DeniedHint(participant_.config().security)));
   }
   shutdown_callback_ = common::AddShutdownCallback([events = events_] {
     std::lock_guard lock(events->mu);

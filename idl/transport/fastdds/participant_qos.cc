@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "idl/transport/host_network.h"
 
@@ -55,11 +56,36 @@ rtps::Locator_t SpdpMulticastLocator(int domain) {
   return UdpLocator("239.255.0.1", static_cast<uint32_t>(7400 + 250 * domain));
 }
 
+// DDS-Security with Fast DDS's builtin plugins (docs/security.md): the files of config.security as
+// participant properties.
+void ApplySecurity(dds::DomainParticipantQos& qos, const SecurityConfig& security) {
+  if (!security.enable) return;
+  auto& props = qos.properties().properties();
+  // Fast DDS takes "file://" and what follows as the path, so the path is made absolute here.
+  const auto file = [](const std::string& path) {
+    return "file://" + std::filesystem::absolute(path).string();
+  };
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(security.identity_ca));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate",
+                     file(security.certificate));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(security.private_key));
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                     file(security.permissions_ca));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                     file(security.governance));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                     file(security.permissions));
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(fmt::format("flam/{}/{}", config.run, getpid()));
+  ApplySecurity(qos, config.security);
 
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->sendBufferSize = static_cast<uint32_t>(config.socket_buffer_bytes);

@@ -17,7 +17,8 @@ target_compile_definitions(flam_system_test_support PRIVATE FLAM_SOURCE_DIR="${P
 flam_warnings(flam_system_test_support)
 
 # What the tests start: every process, the monitor and the foreign publisher.
-set(FLAM_SYSTEM_TEST_EXES flam-actor flam-learner flam-reward flam-top foreign_publisher)
+set(FLAM_SYSTEM_TEST_EXES flam-actor flam-learner flam-reward flam-top flam-security
+  foreign_publisher)
 
 flam_test(system_unit_tests
   SOURCES
@@ -33,6 +34,7 @@ flam_test(system_tests
   SOURCES
     end_to_end_test.cc
     fault_test.cc
+    secure_run_test.cc
     two_hosts_test.cc
   DEPS flam_system_test_support flam_checkpoint_store flam_common
   LABELS system

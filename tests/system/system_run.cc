@@ -199,11 +199,16 @@ CommandResult SystemRun::Flam(const std::string& command, const std::vector<std:
 }
 
 Snapshot SystemRun::Top(int expect, double wait_s) const {
+  std::vector<std::string> args = {"--config",    config_.string(),
+                                   "--run",       name_,
+                                   "--domain",    std::to_string(domain_),
+                                   "--once",      "--json",
+                                   "--wait",      fmt::format("{}", wait_s),
+                                   "--expect",    std::to_string(expect),
+                                   "--log-level", "warn"};
+  args.insert(args.end(), monitor_flags_.begin(), monitor_flags_.end());
   const CommandResult r =
-      RunTool((BinDir() / "flam-top").string(),
-              {"--config", config_.string(), "--run", name_, "--domain", std::to_string(domain_),
-               "--once", "--json", "--wait", fmt::format("{}", wait_s), "--expect",
-               std::to_string(expect), "--log-level", "warn"},
+      RunTool((BinDir() / "flam-top").string(), args,
               std::chrono::milliseconds(static_cast<int64_t>(wait_s * 1000) + 20'000));
   // Exit code 3 (fewer processes than expected) still prints the snapshot.
   std::istringstream lines(r.output);

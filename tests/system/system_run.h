@@ -76,6 +76,9 @@ class SystemRun {
   // if given, holds the last snapshot seen).
   std::optional<Snapshot> WaitFor(int expect, const std::function<bool(const Snapshot&)>& done,
                                   std::chrono::seconds timeout, std::string* last = nullptr) const;
+  // Flags every Top adds to flam-top's (a secure run's monitor identity: deploy/flam's
+  // transport.security --set flags).
+  void set_monitor_flags(std::vector<std::string> flags) { monitor_flags_ = std::move(flags); }
   // Another executable of the build, run to completion inside this run's namespace.
   CommandResult RunTool(const std::string& path, const std::vector<std::string>& args,
                         std::chrono::milliseconds timeout) const;
@@ -96,6 +99,7 @@ class SystemRun {
   std::filesystem::path tmp_;
   std::filesystem::path runs_;
   std::filesystem::path config_;
+  std::vector<std::string> monitor_flags_;
 };
 
 // Two network namespaces joined by a veth pair whose two ends have the same name (so one run

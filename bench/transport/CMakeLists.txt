@@ -4,3 +4,7 @@ flam_executable(flam-bench-transport
   SOURCES bench_transport_main.cc
   DEPS flam_transport CLI11::CLI11 nlohmann_json::nlohmann_json
 )
+# --security issues each child's identity with the launcher's script and flam-security.
+target_compile_definitions(flam-bench-transport PRIVATE
+  FLAM_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/pki.sh")
+add_dependencies(flam-bench-transport flam-security)

@@ -13,7 +13,9 @@
 // peers, no multicast, same buffers and fragment sizes), measured over its steady state the same
 // way. Each pair's run follows a ddsperf run of its own (interleaved, --repeat times); the summary
 // holds the medians (docs/transport.md §5). Everything runs on one domain of its own; the host is
-// shared, so numbers are noisy.
+// shared, so numbers are noisy. --security runs the pairs with DDS-Security (docs/security.md §5):
+// each publisher and subscriber gets an identity and permissions of its role, made by the
+// launcher's own script (deploy/security/pki.sh) for the run of that pair; ddsperf stays plain.
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -34,6 +36,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/config.h"
 #include "common/log.h"
 #include "idl/transport/cyclone/config_xml.h"
 #include "idl/transport/host_network.h"
@@ -337,8 +340,51 @@ struct Settings {
   int heartbeat_ms = TransportConfig{}.heartbeat_ms;
   bool shared_memory = false;  // transport.shared_memory of every Fast DDS process
   bool ddsperf = true;
+  // --security: the run's PKI folder (made at start), else empty.
+  std::filesystem::path security_dir;
   std::vector<std::pair<std::string, std::string>> pairs;
 };
+
+// Runs `script` with bash; throws naming `what` unless it exits 0. Returns its stdout.
+std::string Bash(const std::string& script, const std::string& what) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / fmt::format("flam-bench-pki-{}.sh", getpid());
+  std::ofstream(file) << script;
+  FILE* pipe = popen(fmt::format("bash '{}'", file.string()).c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (pipe != nullptr && std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  const int status = pipe == nullptr ? -1 : pclose(pipe);
+  std::filesystem::remove(file);
+  if (status != 0) throw std::runtime_error("--security: " + what + " failed");
+  return out;
+}
+
+// The --set flags of process `name` (role `role`, vendor `dds`) of run `run`, issued into the
+// benchmark's PKI folder as deploy/flam issues them.
+std::string SecurityFlags(const Settings& settings, const std::string& name,
+                          const std::string& role, const std::string& dds, const std::string& run) {
+  if (settings.security_dir.empty()) return "";
+  const auto bin = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+  const std::string out =
+      Bash(fmt::format("set -e\nsource '{pki}'\nFLAM_SECURITY_TOOL='{tool}'\n"
+                       "PKI_DOC_FLAGS=(--run '{run}' --domain {domain})\n"
+                       "pki_init '{dir}' '{run}' 2\npki_issue '{dir}' '{name}' {role} {dds} 2\n"
+                       "pki_flags '{dir}' '{name}'\n",
+                       fmt::arg("pki", FLAM_PKI_SCRIPT),
+                       fmt::arg("tool", (bin / "flam-security").string()), fmt::arg("run", run),
+                       fmt::arg("domain", settings.domain),
+                       fmt::arg("dir", settings.security_dir.string()), fmt::arg("name", name),
+                       fmt::arg("role", role), fmt::arg("dds", dds)),
+           "issuing the identity of " + name);
+  // Lines "--set" and "key=value": paths of our own temporary folder, shell-safe.
+  std::string flags;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty()) flags += " '" + line + "'";
+  }
+  return flags;
+}
 
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
                         const std::string& run, const std::string& extra) {
@@ -353,10 +399,17 @@ Json RunPair(const std::string& kind, const std::string& writer, const std::stri
   static int runs = 0;
   const std::string run =
       fmt::format("bench-{}-{}-{}-{}-{}", kind, writer, reader, getpid(), ++runs);
+  // Roles as in a run: segments go from an actor to a reward service, weights from the learner to
+  // an actor.
+  const bool segments = kind == "segments";
+  const std::string sub_flags =
+      SecurityFlags(settings, run + "-sub", segments ? "reward" : "actor", reader, run);
+  const std::string pub_flags =
+      SecurityFlags(settings, run + "-pub", segments ? "actor" : "learner", writer, run);
   const double cpu_before = ReapedChildrenCpuSeconds();
-  Child sub(SelfCommand("sub-" + kind, reader, settings, run, extra));
+  Child sub(SelfCommand("sub-" + kind, reader, settings, run, extra + sub_flags));
   if (sub.Line() != "ready") throw std::runtime_error("subscriber did not start");
-  Child pub(SelfCommand("pub-" + kind, writer, settings, run, extra));
+  Child pub(SelfCommand("pub-" + kind, writer, settings, run, extra + pub_flags));
   auto [pub_line, pub_status] = pub.Finish();
   auto [sub_line, sub_status] = sub.Finish();
   if (pub_status != 0 || sub_status != 0) {
@@ -484,6 +537,7 @@ int Orchestrate(const Settings& settings) {
   out["repeat"] = settings.repeat;
   out["heartbeat_ms"] = settings.heartbeat_ms;
   out["shared_memory"] = settings.shared_memory;
+  out["security"] = !settings.security_dir.empty();
 
   std::string xml;
   if (settings.ddsperf) {
@@ -604,11 +658,21 @@ int Main(int argc, char** argv) {
       ->check(CLI::IsMember({"fastdds", "cyclone"}));
   app.add_option("--run", run, "internal: run name of a child role");
   app.add_option("--count", count, "internal: weights samples of a child role");
+  bool security = false;
+  std::vector<std::string> sets;
+  app.add_flag("--security", security,
+               "run the pairs with DDS-Security (transport.security; encrypted data, discovery "
+               "and liveliness)");
+  app.add_option("--set", sets, "internal: transport.security.* of a child role");
   CLI11_PARSE(app, argc, argv);
   common::InitLogging("bench-transport", "warn");
   try {
-    const TransportConfig config =
+    TransportConfig config =
         BenchConfig(dds, settings.domain, run, settings.heartbeat_ms, settings.shared_memory);
+    for (std::string_view set : sets) {
+      if (set.starts_with("transport.")) set.remove_prefix(std::string_view("transport.").size());
+      common::ApplyOverride(config, set);
+    }
     if (role == "pub-segments") return PublishSegments(config, settings.seconds);
     if (role == "sub-segments") return SubscribeSegments(config);
     if (role == "pub-weights") return PublishWeights(config, count);
@@ -619,6 +683,13 @@ int Main(int argc, char** argv) {
       settings.pairs.emplace_back(p.substr(0, colon), p.substr(colon + 1));
     }
     settings.ddsperf = !no_ddsperf;
+    if (security) {
+      settings.security_dir =
+          std::filesystem::temp_directory_path() / fmt::format("flam-bench-security-{}", getpid());
+      const int rc = Orchestrate(settings);
+      std::filesystem::remove_all(settings.security_dir);
+      return rc;
+    }
     return Orchestrate(settings);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

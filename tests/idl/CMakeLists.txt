@@ -15,6 +15,7 @@ flam_test(idl_unit_tests
   SOURCES
     validation_test.cc
     topics_test.cc
+    security_test.cc
     host_network_test.cc
     fastdds/participant_qos_test.cc
     cyclone/config_xml_test.cc

@@ -13,8 +13,9 @@
 // peers, no multicast, same buffers and fragment sizes), measured over its steady state the same
 // way. Each pair's run follows a ddsperf run of its own (interleaved, --repeat times); the summary
 // holds the medians (docs/transport.md §5). Everything runs on one domain of its own; the host is
-// shared, so numbers are noisy. --security runs the pairs with DDS-Security (docs/security.md §5):
-// each publisher and subscriber gets an identity and permissions of its role, made by the
+// shared, so numbers are noisy. --security runs every pair three ways, interleaved: without
+// DDS-Security, with everything signed and with everything encrypted (docs/security.md §5); each
+// secure publisher and subscriber gets an identity and permissions of its role, made by the
 // launcher's own script (deploy/security/pki.sh) for the run of that pair; ddsperf stays plain.
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -340,7 +341,9 @@ struct Settings {
   int heartbeat_ms = TransportConfig{}.heartbeat_ms;
   bool shared_memory = false;  // transport.shared_memory of every Fast DDS process
   bool ddsperf = true;
-  // --security: the run's PKI folder (made at start), else empty.
+  // DDS-Security protection of each run: "none" (plain), "sign", "encrypt" (docs/security.md);
+  // the secure modes' PKI folders live under security_dir.
+  std::vector<std::string> security_modes = {"none"};
   std::filesystem::path security_dir;
   std::vector<std::pair<std::string, std::string>> pairs;
 };
@@ -360,22 +363,25 @@ std::string Bash(const std::string& script, const std::string& what) {
   return out;
 }
 
-// The --set flags of process `name` (role `role`, vendor `dds`) of run `run`, issued into the
-// benchmark's PKI folder as deploy/flam issues them.
-std::string SecurityFlags(const Settings& settings, const std::string& name,
-                          const std::string& role, const std::string& dds, const std::string& run) {
-  if (settings.security_dir.empty()) return "";
+// The --set flags of process `name` (role `role`, vendor `dds`) of run `run` with protection
+// `mode`, issued into the benchmark's PKI folder of that mode as deploy/flam issues them.
+std::string SecurityFlags(const Settings& settings, const std::string& mode,
+                          const std::string& name, const std::string& role, const std::string& dds,
+                          const std::string& run) {
+  if (mode == "none") return "";
   const auto bin = std::filesystem::read_symlink("/proc/self/exe").parent_path();
   const std::string out =
-      Bash(fmt::format("set -e\nsource '{pki}'\nFLAM_SECURITY_TOOL='{tool}'\n"
-                       "PKI_DOC_FLAGS=(--run '{run}' --domain {domain})\n"
-                       "pki_init '{dir}' '{run}' 2\npki_issue '{dir}' '{name}' {role} {dds} 2\n"
-                       "pki_flags '{dir}' '{name}'\n",
-                       fmt::arg("pki", FLAM_PKI_SCRIPT),
-                       fmt::arg("tool", (bin / "flam-security").string()), fmt::arg("run", run),
-                       fmt::arg("domain", settings.domain),
-                       fmt::arg("dir", settings.security_dir.string()), fmt::arg("name", name),
-                       fmt::arg("role", role), fmt::arg("dds", dds)),
+      Bash(fmt::format(
+               "set -e\nsource '{pki}'\nFLAM_SECURITY_TOOL='{tool}'\n"
+               "PKI_DOC_FLAGS=(--run '{run}' --domain {domain} --set "
+               "transport.security.discovery={mode} --set transport.security.liveliness={mode} "
+               "--set transport.security.data={mode})\n"
+               "pki_init '{dir}' '{run}' 2\npki_issue '{dir}' '{name}' {role} {dds} 2\n"
+               "pki_flags '{dir}' '{name}'\n",
+               fmt::arg("pki", FLAM_PKI_SCRIPT), fmt::arg("tool", (bin / "flam-security").string()),
+               fmt::arg("run", run), fmt::arg("domain", settings.domain),
+               fmt::arg("dir", (settings.security_dir / mode).string()), fmt::arg("mode", mode),
+               fmt::arg("name", name), fmt::arg("role", role), fmt::arg("dds", dds)),
            "issuing the identity of " + name);
   // Lines "--set" and "key=value": paths of our own temporary folder, shell-safe.
   std::string flags;
@@ -395,7 +401,7 @@ std::string SelfCommand(const std::string& role, const std::string& dds, const S
 }
 
 Json RunPair(const std::string& kind, const std::string& writer, const std::string& reader,
-             const Settings& settings, const std::string& extra) {
+             const std::string& mode, const Settings& settings, const std::string& extra) {
   static int runs = 0;
   const std::string run =
       fmt::format("bench-{}-{}-{}-{}-{}", kind, writer, reader, getpid(), ++runs);
@@ -403,9 +409,9 @@ Json RunPair(const std::string& kind, const std::string& writer, const std::stri
   // an actor.
   const bool segments = kind == "segments";
   const std::string sub_flags =
-      SecurityFlags(settings, run + "-sub", segments ? "reward" : "actor", reader, run);
+      SecurityFlags(settings, mode, run + "-sub", segments ? "reward" : "actor", reader, run);
   const std::string pub_flags =
-      SecurityFlags(settings, run + "-pub", segments ? "actor" : "learner", writer, run);
+      SecurityFlags(settings, mode, run + "-pub", segments ? "actor" : "learner", writer, run);
   const double cpu_before = ReapedChildrenCpuSeconds();
   Child sub(SelfCommand("sub-" + kind, reader, settings, run, extra + sub_flags));
   if (sub.Line() != "ready") throw std::runtime_error("subscriber did not start");
@@ -428,6 +434,7 @@ Json RunPair(const std::string& kind, const std::string& writer, const std::stri
   }
   result["writer"] = writer;
   result["reader"] = reader;
+  result["security"] = mode;
   return result;
 }
 
@@ -519,8 +526,8 @@ Json RunDdsperf(const std::string& config_xml, int domain, size_t size, double s
                fmt::format("ddsperf -i {} -k all sub / ddsperf -k all pub size {}", domain, size)}};
 }
 
-std::string PairKey(const std::pair<std::string, std::string>& pair) {
-  return pair.first + "->" + pair.second;
+std::string PairKey(const std::pair<std::string, std::string>& pair, const std::string& mode) {
+  return pair.first + "->" + pair.second + "/" + mode;
 }
 
 // Runs every pair `repeat` times, each run right after a ddsperf run; reports medians and every
@@ -537,7 +544,7 @@ int Orchestrate(const Settings& settings) {
   out["repeat"] = settings.repeat;
   out["heartbeat_ms"] = settings.heartbeat_ms;
   out["shared_memory"] = settings.shared_memory;
-  out["security"] = !settings.security_dir.empty();
+  out["security_modes"] = settings.security_modes;
 
   std::string xml;
   if (settings.ddsperf) {
@@ -554,20 +561,23 @@ int Orchestrate(const Settings& settings) {
   std::map<std::string, std::vector<Json>> segment_runs;
   for (int rep = 0; rep < settings.repeat; ++rep) {
     for (const auto& pair : settings.pairs) {
-      Json d;
-      if (settings.ddsperf) {
-        d = RunDdsperf(xml, settings.domain, wire, settings.seconds);
-        ddsperf_rates.push_back(d["samples_per_s"].get<double>());
-        ddsperf_cpu.push_back(d["cpu_us_per_sample"].get<double>());
-        out["ddsperf"]["runs"].push_back(d);
+      for (const auto& mode : settings.security_modes) {
+        Json d;
+        if (settings.ddsperf) {
+          d = RunDdsperf(xml, settings.domain, wire, settings.seconds);
+          ddsperf_rates.push_back(d["samples_per_s"].get<double>());
+          ddsperf_cpu.push_back(d["cpu_us_per_sample"].get<double>());
+          out["ddsperf"]["runs"].push_back(d);
+        }
+        Json r = RunPair("segments", pair.first, pair.second, mode, settings,
+                         fmt::format("--seconds {}", settings.seconds));
+        if (settings.ddsperf && d["samples_per_s"].get<double>() > 0) {
+          r["ddsperf_samples_per_s"] = d["samples_per_s"];
+          r["ratio_to_ddsperf"] =
+              r["samples_per_s"].get<double>() / d["samples_per_s"].get<double>();
+        }
+        segment_runs[PairKey(pair, mode)].push_back(r);
       }
-      Json r = RunPair("segments", pair.first, pair.second, settings,
-                       fmt::format("--seconds {}", settings.seconds));
-      if (settings.ddsperf && d["samples_per_s"].get<double>() > 0) {
-        r["ddsperf_samples_per_s"] = d["samples_per_s"];
-        r["ratio_to_ddsperf"] = r["samples_per_s"].get<double>() / d["samples_per_s"].get<double>();
-      }
-      segment_runs[PairKey(pair)].push_back(r);
     }
   }
   if (settings.ddsperf) {
@@ -576,47 +586,65 @@ int Orchestrate(const Settings& settings) {
     out["ddsperf"]["cpu_us_per_sample"] = Median(ddsperf_cpu);
     out["ddsperf"]["config"] = xml;
   }
+  std::map<std::string, Json> plain;  // pair -> its summary without security
   for (const auto& pair : settings.pairs) {
-    const auto& runs = segment_runs[PairKey(pair)];
-    std::vector<double> rates;
-    std::vector<double> cpu;
-    uint64_t lost = 0;
-    for (const auto& r : runs) {
-      rates.push_back(r["samples_per_s"].get<double>());
-      cpu.push_back(r.value("cpu_us_per_sample", 0.0));
-      lost += r["lost"].get<uint64_t>();
+    for (const auto& mode : settings.security_modes) {
+      const auto& runs = segment_runs[PairKey(pair, mode)];
+      std::vector<double> rates;
+      std::vector<double> cpu;
+      uint64_t lost = 0;
+      for (const auto& r : runs) {
+        rates.push_back(r["samples_per_s"].get<double>());
+        cpu.push_back(r.value("cpu_us_per_sample", 0.0));
+        lost += r["lost"].get<uint64_t>();
+      }
+      Json summary{{"writer", pair.first},
+                   {"reader", pair.second},
+                   {"security", mode},
+                   {"samples_per_s", Median(rates)},
+                   {"MB_per_s", Median(rates) * static_cast<double>(wire) / 1e6},
+                   {"cpu_us_per_sample", Median(cpu)},
+                   {"lost_total", lost},
+                   {"runs", runs}};
+      if (settings.ddsperf) {
+        // Our median over ddsperf's median over all of its runs. The per-run ratios (to the
+        // ddsperf run just before each, kept in "runs") carry ddsperf's own run-to-run spread on
+        // top of ours: its samples/s moved by +-15% and its CPU per sample by 2.5x (47-126 us)
+        // between runs of one benchmark, ours by less than 5% (docs/transport.md §5).
+        const double ratio = Median(rates) / Median(ddsperf_rates);
+        const double cpu_ratio = Median(cpu) / Median(ddsperf_cpu);
+        summary["ratio_to_ddsperf"] = ratio;
+        summary["cpu_ratio_to_ddsperf"] = cpu_ratio;  // ours / ddsperf's CPU per sample
+        summary["target"] = fmt::format(">= {} x ddsperf's samples/s, <= {} x its CPU per sample",
+                                        kMinRateRatio, kMaxCpuRatio);
+        summary["meets_target"] = ratio >= kMinRateRatio && cpu_ratio <= kMaxCpuRatio;
+      }
+      if (mode == "none") plain[PairKey(pair, "")] = summary;
+      if (mode != "none" && plain.contains(PairKey(pair, ""))) {
+        // The cost of security: this mode over the same pair without it, medians of one run.
+        const Json& p = plain[PairKey(pair, "")];
+        summary["samples_per_s_ratio_to_plain"] = Median(rates) / p["samples_per_s"].get<double>();
+        summary["cpu_ratio_to_plain"] = Median(cpu) / p["cpu_us_per_sample"].get<double>();
+      }
+      out["segments"].push_back(summary);
     }
-    Json summary{{"writer", pair.first},
-                 {"reader", pair.second},
-                 {"samples_per_s", Median(rates)},
-                 {"MB_per_s", Median(rates) * static_cast<double>(wire) / 1e6},
-                 {"cpu_us_per_sample", Median(cpu)},
-                 {"lost_total", lost},
-                 {"runs", runs}};
-    if (settings.ddsperf) {
-      // Our median over ddsperf's median over all of its runs. The per-run ratios (to the
-      // ddsperf run just before each, kept in "runs") carry ddsperf's own run-to-run spread on
-      // top of ours: its samples/s moved by +-15% and its CPU per sample by 2.5x (47-126 us)
-      // between runs of one benchmark, ours by less than 5% (docs/transport.md §5).
-      const double ratio = Median(rates) / Median(ddsperf_rates);
-      const double cpu_ratio = Median(cpu) / Median(ddsperf_cpu);
-      summary["ratio_to_ddsperf"] = ratio;
-      summary["cpu_ratio_to_ddsperf"] = cpu_ratio;  // ours / ddsperf's CPU per sample
-      summary["target"] = fmt::format(">= {} x ddsperf's samples/s, <= {} x its CPU per sample",
-                                      kMinRateRatio, kMaxCpuRatio);
-      summary["meets_target"] = ratio >= kMinRateRatio && cpu_ratio <= kMaxCpuRatio;
-    }
-    out["segments"].push_back(summary);
   }
   for (const auto& pair : settings.pairs) {
-    Json r = RunPair("weights", pair.first, pair.second, settings,
-                     fmt::format("--count {}", settings.weights));
-    r["writer"] = pair.first;
-    r["reader"] = pair.second;
-    r["target"] = fmt::format("every sample, p50 < {} ms", kWeightsP50Ms);
-    r["meets_target"] = r["delivery_ms_p50"].get<double>() < kWeightsP50Ms &&
-                        r["received"].get<int>() == settings.weights;
-    out["weights"].push_back(r);
+    double plain_p50 = 0.0;
+    for (const auto& mode : settings.security_modes) {
+      Json r = RunPair("weights", pair.first, pair.second, mode, settings,
+                       fmt::format("--count {}", settings.weights));
+      r["writer"] = pair.first;
+      r["reader"] = pair.second;
+      r["target"] = fmt::format("every sample, p50 < {} ms", kWeightsP50Ms);
+      r["meets_target"] = r["delivery_ms_p50"].get<double>() < kWeightsP50Ms &&
+                          r["received"].get<int>() == settings.weights;
+      if (mode == "none") plain_p50 = r["delivery_ms_p50"].get<double>();
+      if (mode != "none" && plain_p50 > 0) {
+        r["p50_ratio_to_plain"] = r["delivery_ms_p50"].get<double>() / plain_p50;
+      }
+      out["weights"].push_back(r);
+    }
   }
   std::fputs((out.dump(2) + "\n").c_str(), stdout);
   return 0;
@@ -661,8 +689,8 @@ int Main(int argc, char** argv) {
   bool security = false;
   std::vector<std::string> sets;
   app.add_flag("--security", security,
-               "run the pairs with DDS-Security (transport.security; encrypted data, discovery "
-               "and liveliness)");
+               "run every pair also with DDS-Security, signed and encrypted (transport.security), "
+               "and report the ratios to the plain runs");
   app.add_option("--set", sets, "internal: transport.security.* of a child role");
   CLI11_PARSE(app, argc, argv);
   common::InitLogging("bench-transport", "warn");
@@ -684,6 +712,7 @@ int Main(int argc, char** argv) {
     }
     settings.ddsperf = !no_ddsperf;
     if (security) {
+      settings.security_modes = {"none", "sign", "encrypt"};
       settings.security_dir =
           std::filesystem::temp_directory_path() / fmt::format("flam-bench-security-{}", getpid());
       const int rc = Orchestrate(settings);

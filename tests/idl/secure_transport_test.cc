@@ -179,6 +179,16 @@ issue '{dir}/other' '{run}' actor-0 actor {writer}
   fs::path dir_;
 };
 
+// Flags of actor-0 with one of its files replaced by `file`.
+std::vector<std::string> WithFile(std::vector<std::string> sets, std::string_view key,
+                                  const fs::path& file) {
+  const std::string prefix = fmt::format("transport.security.{}=", key);
+  for (auto& set : sets) {
+    if (set.starts_with(prefix)) set = prefix + file.string();
+  }
+  return sets;
+}
+
 // Every topic between the roles that own it, with the certificates and permissions of each.
 TEST_P(SecureTransportTest, SegmentsGoFromAnActorToARewardService) {
   ExpectDelivered<msg::TrajectorySegment>("segments", "actor-0", "reward-0");
@@ -237,13 +247,33 @@ TEST_P(SecureTransportTest, PermissionsSignedByTheProcessItselfAreRefused) {
       fmt::arg("tool", FLAM_SECURITY_TOOL), fmt::arg("run", run_),
       fmt::arg("domain", testing::kTestDomain), fmt::arg("dir", dir_.string()),
       fmt::arg("forged", forged.string()))));
-  auto sets = Flags("actor-0");
-  for (auto& set : sets) {
-    if (set.starts_with("transport.security.permissions=")) {
-      set = "transport.security.permissions=" + forged.string();
-    }
-  }
-  ExpectPeerRefused("weights", sets, "with DDS-Security");
+  ExpectPeerRefused("weights", WithFile(Flags("actor-0"), "permissions", forged),
+                    "with DDS-Security");
+}
+
+// A certificate of the run's CA, for the right key and subject, but expired.
+TEST_P(SecureTransportTest, AnExpiredCertificateIsRefused) {
+  const fs::path expired = dir_ / "expired.pem";
+  ASSERT_TRUE(Bash(fmt::format(
+      "set -e; cd '{dir}/run'; subject=$(openssl x509 -in actor-0/cert.pem -noout -subject "
+      "-nameopt compat | sed 's/^subject=//'); openssl req -new -key actor-0/key.pem -subj "
+      "\"$subject\" -out '{dir}/expired.csr'; openssl x509 -req -in '{dir}/expired.csr' -CA "
+      "identity_ca.pem -CAkey identity_ca.key -set_serial 7 -days -1 -sha256 -out '{out}'",
+      fmt::arg("dir", dir_.string()), fmt::arg("out", expired.string()))));
+  ExpectPeerRefused("segments", WithFile(Flags("actor-0"), "certificate", expired),
+                    "with DDS-Security");
+}
+
+// The actor's signed permissions with one topic changed after signing.
+TEST_P(SecureTransportTest, TamperedPermissionsAreRefused) {
+  const fs::path tampered = dir_ / "tampered.p7s";
+  ASSERT_TRUE(Bash(fmt::format(
+      "set -e; sed 's|<topic>flam/segments</topic>|<topic>flam/weights</topic>|' "
+      "'{dir}/run/actor-0/permissions.p7s' >'{out}'; ! cmp -s '{dir}/run/actor-0/permissions.p7s' "
+      "'{out}'",
+      fmt::arg("dir", dir_.string()), fmt::arg("out", tampered.string()))));
+  ExpectPeerRefused("weights", WithFile(Flags("actor-0"), "permissions", tampered),
+                    "with DDS-Security");
 }
 
 INSTANTIATE_TEST_SUITE_P(VendorPairs, SecureTransportTest,

@@ -1,7 +1,8 @@
 // A secure run (docs/security.md) started as a user starts one: deploy/flam up with
 // transport.security.enable, Fast DDS learner and reward service, Cyclone actors. It must train
-// across the vendors, and a participant without the run's certificates must see nothing and reach
-// nobody: no status in its monitor, no reader for its hostile samples.
+// across the vendors, a participant without the run's certificates must see nothing and reach
+// nobody (no status in its monitor, no reader for its hostile samples), and a role killed with -9
+// and restarted must take part again with its own identity.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ std::vector<std::string> MonitorFlags(const SystemRun& run) {
   return flags;
 }
 
-TEST(SecureRunTest, TrainsAcrossVendorsAndAnOutsiderSeesAndReachesNothing) {
+TEST(SecureRunTest, TrainsAcrossVendorsShutsOutAnOutsiderAndSurvivesAKilledRole) {
   SystemRun run("secure", kDomain, TinyRunYaml("transport:\n  security:\n    enable: true\n"));
   const CommandResult up =
       run.Flam("up", {"--actors", "2", "--dds", "fastdds", "--actor-dds", "cyclone"});
@@ -70,10 +71,35 @@ TEST(SecureRunTest, TrainsAcrossVendorsAndAnOutsiderSeesAndReachesNothing) {
                     60s);
     EXPECT_NE(r.exit_code, 0) << kind << " reached a reader of the secure run: " << r.output;
   }
-  const Snapshot after = run.Top(4);
-  EXPECT_EQ(after.alive(), 4u) << after.Dump();
+  const auto all_alive = run.WaitFor(
+      4, [](const Snapshot& s) { return s.alive() == 4; }, kWait, &last);
+  ASSERT_TRUE(all_alive.has_value()) << "a process of the run is gone:\n" << last;
+  const Snapshot& after = *all_alive;
   EXPECT_EQ(after.json()["totals"]["rejected"], 0) << "nothing foreign got in:\n" << after.Dump();
   EXPECT_LT(after.WeightsVersion("actor", 0), 1'000'000) << after.Dump();
+
+  // kill -9 of the reward service and a plain restart of its role: it comes back with its own
+  // identity, and labelling and training go on.
+  const double labelled_before = after.Metric("reward", 0, "segments_labelled");
+  const int64_t version_before = after.WeightsVersion("actor", 0);
+  ASSERT_TRUE(run.Kill9("reward-0"));
+  const CommandResult restart = run.Flam("up", {"--roles", "reward"});
+  ASSERT_EQ(restart.exit_code, 0) << restart.output;
+  const int new_pid = run.Pid("reward-0");
+  ASSERT_GT(new_pid, 0);
+  const auto resumed = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        // The new process's own status (its pid), labelling anew.
+        const auto* reward = s.Process("reward", 0);
+        return reward != nullptr && reward->value("pid", 0) == new_pid && s.Alive("reward", 0) &&
+               s.Metric("reward", 0, "segments_labelled") > 2 &&
+               s.WeightsVersion("actor", 0) > version_before + 1;
+      },
+      kWait, &last);
+  ASSERT_TRUE(resumed.has_value())
+      << "after the restart (labelled before: " << labelled_before << "):\n"
+      << last;
 
   const CommandResult down = run.Flam("down");
   EXPECT_EQ(down.exit_code, 0) << down.output;

@@ -111,7 +111,7 @@ TEST(SecurityTest, AMissingOrEmptyFileIsNamedByItsKey) {
   for (const char* f : {"ca.pem", "pca.pem", "cert.pem", "key.pem", "gov.p7s"}) {
     std::ofstream(dir / f) << "x";
   }
-  std::ofstream(dir / "empty.p7s");
+  { std::ofstream empty(dir / "empty.p7s"); }
   config.identity_ca = (dir / "ca.pem").string();
   config.permissions_ca = (dir / "pca.pem").string();
   config.certificate = (dir / "cert.pem").string();

@@ -189,6 +189,10 @@ std::vector<std::string> WithFile(std::vector<std::string> sets, std::string_vie
   return sets;
 }
 
+// What a process's own vendor refuses when it starts: the reader's vendor plays no part, so these
+// run once per vendor.
+class SecureRefusalTest : public SecureTransportTest {};
+
 // Every topic between the roles that own it, with the certificates and permissions of each.
 TEST_P(SecureTransportTest, SegmentsGoFromAnActorToARewardService) {
   ExpectDelivered<msg::TrajectorySegment>("segments", "actor-0", "reward-0");
@@ -215,17 +219,17 @@ TEST_P(SecureTransportTest, ACertificateOfAnotherRunsCaIsNeverMatched) {
 }
 
 // Per role: what the permissions do not grant cannot be created, whatever the process tries.
-TEST_P(SecureTransportTest, AnActorCannotPublishWeightsOrLabelledSegments) {
+TEST_P(SecureRefusalTest, AnActorCannotPublishWeightsOrLabelledSegments) {
   ExpectPeerRefused("weights", Flags("actor-0"), "do not grant it");
   ExpectPeerRefused("labelled", Flags("actor-0"), "do not grant it");
 }
 
-TEST_P(SecureTransportTest, TheMonitorCannotPublishStatus) {
+TEST_P(SecureRefusalTest, TheMonitorCannotPublishStatus) {
   ExpectPeerRefused("status", Flags("monitor"), "do not grant it");
 }
 
 // One role's certificate with another role's permissions: the permissions name another subject.
-TEST_P(SecureTransportTest, ACertificateCannotBeUsedWithAnotherRolesPermissions) {
+TEST_P(SecureRefusalTest, ACertificateCannotBeUsedWithAnotherRolesPermissions) {
   auto sets = Flags("actor-0");
   const auto learner = Flags("learner");
   for (size_t i = 1; i < sets.size(); i += 2) {
@@ -237,7 +241,7 @@ TEST_P(SecureTransportTest, ACertificateCannotBeUsedWithAnotherRolesPermissions)
 }
 
 // An identity certificate is not a permissions CA: permissions it signed itself are refused.
-TEST_P(SecureTransportTest, PermissionsSignedByTheProcessItselfAreRefused) {
+TEST_P(SecureRefusalTest, PermissionsSignedByTheProcessItselfAreRefused) {
   const fs::path forged = dir_ / "forged.p7s";
   ASSERT_TRUE(Bash(fmt::format(
       "set -e; '{tool}' permissions --certificate '{dir}/run/actor-0/cert.pem' --role learner "
@@ -252,7 +256,7 @@ TEST_P(SecureTransportTest, PermissionsSignedByTheProcessItselfAreRefused) {
 }
 
 // A certificate of the run's CA, for the right key and subject, but expired.
-TEST_P(SecureTransportTest, AnExpiredCertificateIsRefused) {
+TEST_P(SecureRefusalTest, AnExpiredCertificateIsRefused) {
   const fs::path expired = dir_ / "expired.pem";
   ASSERT_TRUE(Bash(fmt::format(
       "set -e; cd '{dir}/run'; subject=$(openssl x509 -in actor-0/cert.pem -noout -subject "
@@ -265,7 +269,7 @@ TEST_P(SecureTransportTest, AnExpiredCertificateIsRefused) {
 }
 
 // The actor's signed permissions with one topic changed after signing.
-TEST_P(SecureTransportTest, TamperedPermissionsAreRefused) {
+TEST_P(SecureRefusalTest, TamperedPermissionsAreRefused) {
   const fs::path tampered = dir_ / "tampered.p7s";
   ASSERT_TRUE(Bash(fmt::format(
       "set -e; sed 's|<topic>flam/segments</topic>|<topic>flam/weights</topic>|' "
@@ -281,6 +285,11 @@ INSTANTIATE_TEST_SUITE_P(VendorPairs, SecureTransportTest,
                                            VendorPair{"cyclone", "cyclone"},
                                            VendorPair{"fastdds", "cyclone"},
                                            VendorPair{"cyclone", "fastdds"}),
+                         PairName);
+
+INSTANTIATE_TEST_SUITE_P(Vendors, SecureRefusalTest,
+                         ::testing::Values(VendorPair{"fastdds", "fastdds"},
+                                           VendorPair{"cyclone", "cyclone"}),
                          PairName);
 
 }  // namespace

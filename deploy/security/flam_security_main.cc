@@ -87,8 +87,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"governance", "permissions", "guid-half"}));
   app.add_option("--certificate", certificate,
                  "permissions, guid-half: the process's identity certificate (PEM)");
-  app.add_option("--role", role, "permissions: actor | reward | learner | monitor")
-      ->check(CLI::IsMember({"actor", "reward", "learner", "monitor"}));
+  app.add_option("--role", role, "permissions: actor | reward | learner | monitor");
   app.add_option("--days", days, "permissions: days the grant is valid from now")
       ->check(CLI::Range(1, 36500));
 

@@ -43,6 +43,10 @@ std::string InterfaceList() {
 
 }  // namespace
 
+bool IsRunName(std::string_view run) {
+  return !run.empty() && run.size() <= 64 && std::all_of(run.begin(), run.end(), IsRunNameChar);
+}
+
 std::vector<HostInterface> ListInterfaces() {
   std::vector<HostInterface> result;
   ifaddrs* addrs = nullptr;
@@ -104,8 +108,7 @@ int HighestRtpsPort(const TransportConfig& config) {
 
 void ValidateTransportConfig(const TransportConfig& config) {
   const Vendor vendor = ParseVendor(config.dds);
-  if (config.run.empty() || config.run.size() > 64 ||
-      !std::all_of(config.run.begin(), config.run.end(), IsRunNameChar)) {
+  if (!IsRunName(config.run)) {
     throw TransportError(fmt::format(
         "transport.run '{}': a run name is 1 to 64 characters of [A-Za-z0-9_.-] (it becomes the "
         "DDS partition; wildcards would match other runs)",

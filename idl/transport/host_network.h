@@ -41,6 +41,10 @@ ServerAddress ParseServerAddress(std::string_view key, std::string_view text);
 // domain + 11 + 2 * participant index, DDS.md §1); both vendors use that mapping.
 int HighestRtpsPort(const TransportConfig& config);
 
+// True for a valid run name: 1 to 64 characters of [A-Za-z0-9_.-] (it becomes the DDS partition
+// and names it in DDS-Security permissions, so it must hold no wildcard).
+bool IsRunName(std::string_view run);
+
 // Checks what the config's Visit cannot: run name characters (a partition name must not contain
 // wildcards), peer and server addresses, the port range, vendor-specific options. Throws
 // TransportError naming the key, the value and what is allowed.

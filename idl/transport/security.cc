@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "idl/transport/host_network.h"
 #include "idl/transport/topics.h"
 #include "idl/transport/transport.h"
 
@@ -19,11 +20,6 @@ constexpr std::pair<Role, std::string_view> kRoleNames[] = {
     {Role::kLearner, "learner"},
     {Role::kMonitor, "monitor"},
 };
-
-bool IsNameChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-         c == '_' || c == '-';
-}
 
 // OMG governance protection kinds.
 std::string_view ProtectionKind(std::string_view kind) {
@@ -187,9 +183,8 @@ std::string GovernanceXml(int domain, const SecurityConfig& config) {
 
 std::string PermissionsXml(std::string_view subject, Role role, int domain, std::string_view run,
                            std::string_view not_before, std::string_view not_after) {
-  // Run names are [A-Za-z0-9_.-] (ValidateTransportConfig), so the partition is literal: no
-  // wildcard that would grant other runs.
-  if (run.empty() || !std::all_of(run.begin(), run.end(), IsNameChar)) {
+  // A run name holds no wildcard, so the partition is literal and grants no other run.
+  if (!IsRunName(run)) {
     throw std::invalid_argument(
         fmt::format("run name '{}': 1 to 64 characters of [A-Za-z0-9_.-]", run));
   }

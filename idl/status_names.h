@@ -49,5 +49,7 @@ inline constexpr std::string_view kUpdatesPerS = "updates_per_s";
 inline constexpr std::string_view kEnvStepsIngested = "env_steps_ingested";
 inline constexpr std::string_view kReplaySize = "replay_size";
 inline constexpr std::string_view kDuplicates = "duplicates";
+// Segments of episodes started beyond the actor's fair share (learner.fair_share_factor).
+inline constexpr std::string_view kSegmentsOverShare = "segments_over_share";
 
 }  // namespace flam::msg::status

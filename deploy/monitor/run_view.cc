@@ -225,6 +225,14 @@ std::string RunView::RenderTable(const std::string& run, double now_s, int width
                                  : std::string()) +
            reset + "\n";
   }
+  for (const ProcessView* p : Processes()) {
+    const double over = p->Metric(std::string(names::kSegmentsOverShare));
+    if (!p->member || p->role != names::kRoleLearner || over <= 0) continue;
+    out += std::string(red) + "learner " + std::to_string(p->id) + ": " + Fixed(over, 0) +
+           " segment(s) of actors beyond their fair share not trained on "
+           "(learner.fair_share_factor)" +
+           reset + "\n";
+  }
   if (processes_.empty() && unknown_.empty()) {
     out += "(no process has reported yet: check --run, --domain and --dds)\n";
   }

@@ -199,7 +199,9 @@ class Reader {
   // Waits up to `timeout` for data (waking early on shutdown, common/shutdown.h), then moves up to
   // `max_samples` valid samples into `out` (appended). Returns how many were appended: 0 only at
   // the timeout or on shutdown (samples that failed validation are counted, not returned, and the
-  // wait goes on). Keyed topics deliver in order per instance (key).
+  // wait goes on). Keyed topics deliver in order per instance (key), and the instances that hold
+  // data in turn, one sample each, so that one writer's backlog does not hold back the others
+  // (docs/transport.md §7).
   size_t Take(std::vector<T>& out, std::chrono::milliseconds timeout,
               size_t max_samples = SIZE_MAX);
 

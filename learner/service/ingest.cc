@@ -1,6 +1,7 @@
 #include "learner/service/ingest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -103,6 +104,12 @@ size_t IngestTracker::open_pieces() const {
   return n;
 }
 
+bool IngestTracker::Knows(uint32_t actor, uint64_t episode) const {
+  const auto it = actors_.find(actor);
+  return it != actors_.end() &&
+         (episode < it->second.floor || it->second.episodes.count(episode) > 0);
+}
+
 std::string IngestTracker::Save() const {
   std::ostringstream os;
   os << kMagic << ' ' << kVersion << ' ' << actors_.size() << '\n';
@@ -158,6 +165,48 @@ void IngestTracker::Load(const std::string& text) {
     actors[actor_id] = std::move(actor);
   }
   actors_ = std::move(actors);
+}
+
+bool ShareGate::Admit(const SegmentId& id, bool new_episode, double now_s) {
+  const std::pair<uint32_t, uint64_t> key{id.actor, id.episode};
+  if (const auto it = refused_.find(key); it != refused_.end()) {
+    if (id.last) refused_.erase(it);
+    return false;
+  }
+  if (!new_episode || factor_ <= 0) return true;
+  const std::optional<double> others = MeanOfOthers(id.actor, now_s);
+  if (!others || Recent(id.actor, now_s) <= factor_ * *others + kSlackSteps) return true;
+  if (!id.last) refused_.insert(key);
+  // An actor that never finishes its refused episodes must not grow the set without bound.
+  while (refused_.size() > kMaxRefused) refused_.erase(refused_.begin());
+  return false;
+}
+
+void ShareGate::Add(uint32_t actor, uint32_t steps, double now_s) {
+  Tally& t = tallies_[actor];
+  t.steps = t.steps * std::exp(-(now_s - t.at_s) / kWindowS) + steps;
+  t.at_s = now_s;
+  if (tallies_.size() > 1024) {  // forget actors gone for 10 windows
+    std::erase_if(tallies_, [&](const auto& kv) { return now_s - kv.second.at_s > 10 * kWindowS; });
+  }
+}
+
+double ShareGate::Recent(uint32_t actor, double now_s) const {
+  const auto it = tallies_.find(actor);
+  if (it == tallies_.end()) return 0;
+  return it->second.steps * std::exp(-(now_s - it->second.at_s) / kWindowS);
+}
+
+std::optional<double> ShareGate::MeanOfOthers(uint32_t actor, double now_s) const {
+  double sum = 0;
+  int n = 0;
+  for (const auto& [other, t] : tallies_) {
+    if (other == actor || now_s - t.at_s > kWindowS / 2) continue;
+    sum += t.steps * std::exp(-(now_s - t.at_s) / kWindowS);
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
 }
 
 void TrainingRewards(const msg::LabelledSegment& s, double lambda, std::vector<float>& out) {

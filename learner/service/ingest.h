@@ -7,6 +7,7 @@
 //  * TrainingRewards: the reward the learner trains on, R (the reward service's) or, with a lambda
 //    override, R = R_T + lambda * q / l_e * R_S (Eq. 7) from the labelled parts.
 //  * EpisodeTotals: the per-episode sums the CSV log reports.
+//  * ShareGate: each actor's bounded share of the env steps trained on (docs/reliability.md §6).
 //
 // Not thread-safe: the ingest thread owns them (the checkpoint reads Save() under the learner's
 // ingest lock).
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -68,6 +70,8 @@ class IngestTracker {
   std::vector<EpisodeKey> ExpireIdle(double now_s, double max_idle_s);
 
   size_t open_pieces() const;
+  // Whether a segment of (actor, episode) was ingested before: false for an episode's first.
+  bool Knows(uint32_t actor, uint64_t episode) const;
 
   // Text form for checkpoints, open pieces included (the replay buffer saves their segments too):
   // after a resume an episode continues in its piece with the segment after the checkpoint. An
@@ -95,6 +99,44 @@ class IngestTracker {
 
   size_t finished_per_actor_;
   std::map<uint32_t, Actor> actors_;
+};
+
+// Bounds each actor's share of the env steps the learner trains on, so that one writer (a buggy or
+// hostile member of the run) cannot take the step budget from the others (docs/reliability.md §6).
+// An actor may start an episode only while its recent steps are at most `factor` times the mean of
+// the other actors' recent steps, plus kSlackSteps; an episode it started is taken whole. Recent:
+// steps decayed with time constant kWindowS; the others: actors that sent steps in the last
+// kWindowS / 2 (an actor alone, or whose peers all went away, is never held back: a peer that
+// stopped keeps >= e^-1/2 of its tally while it counts). factor 0: no bound. Eval segments are not
+// trained on and not gated.
+class ShareGate {
+ public:
+  static constexpr double kWindowS = 60;
+  static constexpr double kSlackSteps = 1000;  // one episode of the longest task
+
+  explicit ShareGate(double factor) : factor_(factor) {}
+
+  // Whether segment `id` may be ingested at monotonic time `now_s`. `new_episode`: nothing of its
+  // episode was ingested yet (IngestTracker::Knows); that is where an actor is held back, and the
+  // rest of a refused episode is refused with it.
+  bool Admit(const SegmentId& id, bool new_episode, double now_s);
+  // Counts `steps` ingested from `actor`.
+  void Add(uint32_t actor, uint32_t steps, double now_s);
+
+  // The actor's recent steps, and the mean of the others' (none without peers), as Admit sees
+  // them.
+  double Recent(uint32_t actor, double now_s) const;
+  std::optional<double> MeanOfOthers(uint32_t actor, double now_s) const;
+
+ private:
+  static constexpr size_t kMaxRefused = 4096;
+  struct Tally {
+    double steps = 0;  // decayed to `at_s`
+    double at_s = 0;
+  };
+  double factor_;
+  std::map<uint32_t, Tally> tallies_;
+  std::set<std::pair<uint32_t, uint64_t>> refused_;  // (actor, episode) refused at its start
 };
 
 // The reward of every transition: `reward` as labelled, or with `lambda` >= 0,

@@ -42,6 +42,11 @@ struct LearnerSettings {
   int status_period_ms = 1000;
   int recent_returns = 20;
   double open_piece_timeout_s = 600;  // an episode piece not extended this long is dropped
+  // An actor may train on at most this many times the mean step rate of the other actors
+  // (ShareGate, learner/service/ingest.h; 0: no bound). 3: two equal actors, one slowed down by a
+  // busy host, both pass; a writer that floods gets at most 3 / (n + 3) of the steps beside n
+  // actors.
+  double fair_share_factor = 3;
 
   // The learner's default TD-MPC2 settings (the main job's): the reference's 1M size at about half
   // its widths (2 encoder layers, encoder 128 / MLPs 256 / latent 64 / 2 Q heads against 256 /
@@ -112,6 +117,10 @@ struct LearnerSettings {
     v.Field("open_piece_timeout_s", open_piece_timeout_s,
             "seconds after which an episode piece that stopped growing is dropped",
             Range<double>{1, 1e9});
+    v.Field("fair_share_factor", fair_share_factor,
+            "an actor starts no new training episode while its recent env steps exceed this many "
+            "times the mean of the other actors' (0: no bound)",
+            Range<double>{0, 1e6});
   }
 };
 

@@ -128,6 +128,7 @@ struct LearnerService::Impl {
   common::Counter& episodes;
   common::Counter& eval_episodes;
   common::Counter& after_budget;
+  common::Counter& over_share;
   common::Gauge& replay_size;
   common::Gauge& weights_version_gauge;
   common::Gauge& total_loss;
@@ -143,6 +144,7 @@ struct LearnerService::Impl {
   // buffer.
   std::mutex ingest_mu;
   IngestTracker tracker;
+  ShareGate share;
   std::map<std::pair<uint32_t, uint64_t>, EpisodeTotals> totals;
   std::vector<float> rewards;
   // Episodes whose last segment was acted by learned weights (policy_version > 0) or with random
@@ -196,6 +198,9 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
       eval_episodes(status::StatusCounter(r, "eval_episodes", "evaluation episodes logged")),
       after_budget(status::StatusCounter(r, "segments_after_budget",
                                          "segments received after the step budget (not used)")),
+      over_share(status::StatusCounter(
+          r, names::kSegmentsOverShare,
+          "segments of episodes an actor started beyond its fair share (not used)")),
       replay_size(status::StatusGauge(r, names::kReplaySize, "transitions in the replay buffer")),
       weights_version_gauge(status::StatusGauge(r, "weights_version", "newest weights version")),
       total_loss(status::StatusGauge(r, "total_loss", "total loss of the latest update")),
@@ -205,7 +210,8 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
       reader(participant),
       rejections(std::string(transport::kLabelledTopic)),
       weights_writer(participant),
-      admitted(c.run.AdmittedActors()) {
+      admitted(c.run.AdmittedActors()),
+      share(c.learner.fair_share_factor) {
   std::filesystem::create_directories(run_dir);
   const RuntimeInfo runtime = ConfigureRuntime(s.agent.threads, s.agent.blas_threads);
   agent =
@@ -432,6 +438,18 @@ void LearnerService::Impl::Ingest(msg::LabelledSegment& seg, double now_s) {
                      seg.header().first_step(),
                      seg.n_steps(),
                      seg.last_in_episode()};
+  if (!seg.eval() && !share.Admit(id, !tracker.Knows(id.actor, id.episode), now_s)) {
+    over_share.Add();
+    common::WarnOnce(
+        fmt::format("learner.over_share.{}", id.actor),
+        fmt::format("actor {} is beyond its fair share ({:.0f} recent env steps, "
+                    "learner.fair_share_factor {} x the other actors' mean {:.0f}): "
+                    "its new episodes are not trained on while it is; further ones "
+                    "are only counted ({})",
+                    id.actor, share.Recent(id.actor, now_s), s.fair_share_factor,
+                    share.MeanOfOthers(id.actor, now_s).value_or(0), names::kSegmentsOverShare));
+    return;
+  }
   const IngestPlan plan = tracker.Plan(id);
   if (plan.decision == IngestDecision::kDuplicate) {
     duplicates.Add();
@@ -455,6 +473,7 @@ void LearnerService::Impl::Ingest(msg::LabelledSegment& seg, double now_s) {
   }
   tracker.Commit(id, plan, now_s);
   if (!seg.eval()) {
+    share.Add(id.actor, seg.n_steps(), now_s);
     ingested_counter.Add(seg.n_steps());
     std::lock_guard lock(mu);
     ingested += seg.n_steps();

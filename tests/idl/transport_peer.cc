@@ -145,6 +145,22 @@ void History(const std::shared_ptr<Participant>& p, int count, int actors) {
   Linger();
 }
 
+// Once a reader matched: `count` small segments of actor 0, then 4 of each of actors 1 ..
+// `actors` - 1, all before the reader takes any ("done" once they are in its history).
+void Backlog(const std::shared_ptr<Participant>& p, int count, int actors) {
+  Writer<msg::TrajectorySegment> segments(p);
+  if (!segments.WaitForReaders(1, kMatchTimeout)) throw Failure("backlog: no reader matched");
+  for (int a = 0; a < actors; ++a) {
+    for (int i = 0; i < (a == 0 ? count : 4); ++i) {
+      auto s = MakeSegment(static_cast<uint32_t>(a), static_cast<uint32_t>(i), 2, 3, 2);
+      WriteOrFail(segments, s, "backlog segment");
+    }
+  }
+  Say("written");
+  WaitDelivered(segments, "segments");
+  Linger();
+}
+
 // Writes full-size segments for one actor to a reader that does not take: the writer must block
 // (Write returns false) rather than drop. Says "blocked" at the first refusal, then keeps retrying
 // until all `count` are written.
@@ -284,6 +300,8 @@ int Main(int argc, char** argv) {
       Segments(participant, count, actors);
     } else if (scenario == "history") {
       History(participant, count, actors);
+    } else if (scenario == "backlog") {
+      Backlog(participant, count, actors);
     } else if (scenario == "backpressure") {
       BackPressure(participant, count);
     } else if (scenario == "malformed") {

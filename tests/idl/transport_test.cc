@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <map>
+#include <numeric>
 #include <thread>
 
 #include "common/config.h"
@@ -285,6 +286,36 @@ TEST_P(TransportTest, ReaderJoiningLateRecoversTheNewestSegmentsPerActor) {
   }
   ExpectPeerSucceeded(*peer);
   EXPECT_EQ(reader.Take(got, 500ms), 0u) << "more than kSegmentHistory per actor were kept";
+}
+
+// One writer's backlog does not hold back the others: a reader serves the instances (actors) that
+// hold data in turn, one sample each (docs/transport.md §7). Actor 0 queued 60 segments before
+// actors 1-3 queued 4 each; a take of 8 holds 2 of each actor, and every actor's segments still
+// arrive in order. (Both vendors' own take served the first actor's whole backlog first.)
+TEST_P(TransportTest, ReaderServesTheActorsInTurnWhateverOneHasQueued) {
+  constexpr size_t kBacklog = 60, kActors = 4, kFew = 4;
+  auto participant = ReaderParticipant();
+  Reader<msg::TrajectorySegment> reader(participant);
+  auto peer = StartPeer("backlog",
+                        {"--count", std::to_string(kBacklog), "--actors", std::to_string(kActors)});
+  ASSERT_TRUE(peer->WaitForLine("done", 120s)) << "the peer failed (its log is above)";
+  std::vector<msg::TrajectorySegment> got;
+  ASSERT_EQ(reader.Take(got, kDelivery, 2 * kActors), 2 * kActors);
+  std::map<uint32_t, int> first_take;
+  for (const auto& s : got) ++first_take[s.actor_id()];
+  for (uint32_t a = 0; a < kActors; ++a) EXPECT_EQ(first_take[a], 2) << "actor " << a;
+  auto rest = TakeN(reader, kBacklog + (kActors - 1) * kFew - got.size());
+  got.insert(got.end(), std::make_move_iterator(rest.begin()), std::make_move_iterator(rest.end()));
+  std::map<uint32_t, std::vector<uint32_t>> indices;
+  for (const auto& s : got) indices[s.actor_id()].push_back(s.header().segment_index());
+  for (uint32_t a = 0; a < kActors; ++a) {
+    std::vector<uint32_t> want(a == 0 ? kBacklog : kFew);
+    std::iota(want.begin(), want.end(), 0u);
+    EXPECT_EQ(indices[a], want) << "actor " << a;
+  }
+  const auto status = peer->Terminate(kDelivery);
+  ASSERT_TRUE(status.has_value()) << "the peer did not stop";
+  EXPECT_EQ(*status, 0) << "the peer failed (its log is above)";
 }
 
 // A reader that does not take makes the writer wait (Write returns false) instead of losing

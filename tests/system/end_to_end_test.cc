@@ -63,6 +63,20 @@ uint64_t NewestEpisodeOf(const SystemRun& run, uint32_t actor) {
   return newest;
 }
 
+// Env steps of `actor`'s training episodes in the learner's log.csv.
+double LoggedSteps(const SystemRun& run, uint32_t actor) {
+  const common::CsvTable table = common::ReadCsv(run.run_dir() / "learner" / "log.csv");
+  const int actor_col = table.Column("actor"), length_col = table.Column("length"),
+            eval_col = table.Column("eval");
+  double steps = 0;
+  for (const auto& row : table.rows) {
+    if (static_cast<uint32_t>(row[actor_col]) == actor && row[eval_col] == 0) {
+      steps += row[length_col];
+    }
+  }
+  return steps;
+}
+
 TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   SystemRun run("e2e", kDomain, TinyRunYaml());
   const CommandResult up = run.Flam("up", {"--actors", "2"});
@@ -168,6 +182,44 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   const nlohmann::json* fake_learner = spammed->Process("learner", 9);
   ASSERT_NE(fake_learner, nullptr) << spammed->Dump();
   EXPECT_FALSE(fake_learner->value("member", true));
+
+  // A flood from an actor id the run admits (208), straight to the learner, for 10 s. The learner
+  // serves its writers in turn (docs/transport.md §7), so the real actors' episodes keep being
+  // trained on and the weights keep rising; what the flood gets stays within its fair share
+  // (ShareGate: learner.fair_share_factor 3 x the other actors' mean recent steps, plus 1,000
+  // steps of slack; its tally decays by at most 10/60 meanwhile). Here the learner's update rate
+  // (max_update_lag) is what holds the flood back; tests/learner/service shows the share bound
+  // itself, with a learner that takes everything.
+  const double steps0 = LoggedSteps(run, 0), steps1 = LoggedSteps(run, 1);
+  const CommandResult flood =
+      run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
+                  {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind",
+                   "flood-labelled", "--seconds", "10"},
+                  90s);
+  ASSERT_EQ(flood.exit_code, 0) << flood.output;
+  std::smatch published;
+  ASSERT_TRUE(std::regex_search(flood.output, published, std::regex(R"(published (\d+))")))
+      << flood.output;
+  const double offered_steps = 50.0 * std::stod(published[1]);
+  // During the flood (10 s: several episodes of each actor at 50 steps/s).
+  EXPECT_GT(LoggedSteps(run, 0), steps0) << "actor 0 was starved by the flood";
+  EXPECT_GT(LoggedSteps(run, 1), steps1) << "actor 1 was starved by the flood";
+  const auto after_flood = run.WaitFor(
+      4,
+      [&](const Snapshot& s) {
+        return s.WeightsVersion("learner", 0) > spammed->WeightsVersion("learner", 0);
+      },
+      kWait, &last);
+  ASSERT_TRUE(after_flood.has_value()) << "the flood held the run back:\n" << last;
+  ExpectTheRunsFourProcessesAlive(*after_flood);
+  const double flooder = LoggedSteps(run, 208);
+  // The real actors' mean steps so far (+ one episode not logged yet) bound their recent tallies.
+  const double others_mean = (LoggedSteps(run, 0) + LoggedSteps(run, 1)) / 2 + 1000;
+  EXPECT_LE(flooder, 1.2 * (3 * others_mean + 1000 + 50))
+      << "offered " << offered_steps << "; " << after_flood->Dump();
+  RecordProperty("flood", "offered " + std::to_string(offered_steps) + " steps, trained on " +
+                              std::to_string(flooder) + ", real actors' mean " +
+                              std::to_string(others_mean));
 
   // 3. kill -9 actor 1, then restart it.
   const uint64_t episodes_before_kill = NewestEpisodeOf(run, 1);

@@ -25,6 +25,11 @@
 //   unadmitted-segments   8 segments of actors 5000-5007 (foreign_writer at the reward service)
 //   unadmitted-labelled   8 labelled segments of actors 5000-5007, R = Eq. 7, straight to the
 //                         learner (foreign_writer)
+//   flood-labelled        labelled episodes of one segment (l_s = 50 steps, R = Eq. 7) of actor
+//   208,
+//                         an id the run admits, straight to the learner, as fast as it takes them,
+//                         for --seconds: the learner must keep it to its fair share of the steps
+//                         (learner.fair_share_factor) and go on training on the real actors
 //   status-spam           2,000 statuses of invented actors 300-2299 from host "intruder" and a
 //                         "stopping" learner 9 from "intruder-2", kept published for --seconds
 //                         (flam-top must still show the run's own processes first and mark these)
@@ -111,6 +116,35 @@ std::vector<T> Unadmitted(const std::string& task, Make make) {
   return out;
 }
 
+constexpr uint32_t kFloodActor = kForeignActor + 8;
+constexpr uint32_t kFloodSteps = 50;  // TinyRunYaml's run.segment_steps
+
+// Writes one-segment episodes of kFloodActor for `seconds`, waits out back-pressure, then for the
+// acknowledgments. Prints "published N".
+int Flood(std::shared_ptr<transport::Participant> participant, const std::string& task, int readers,
+          double seconds) {
+  transport::Writer<msg::LabelledSegment> writer(std::move(participant));
+  if (!writer.WaitForReaders(readers, 30s)) {
+    std::cerr << "foreign_publisher: fewer than " << readers << " reader(s) matched in 30 s\n";
+    return 1;
+  }
+  msg::LabelledSegment s = transport::testing::MakeLabelled(kFloodActor, 0, kFloodSteps, 51, 19);
+  s.header().task_id(task);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  uint64_t written = 0;
+  // Episode ids far above the real actors' (which start at 0 and grow by restarts).
+  for (uint64_t episode = 1'000'000; std::chrono::steady_clock::now() < end; ++episode) {
+    s.header().episode_id(episode);
+    if (writer.Write(s)) ++written;
+  }
+  if (!writer.WaitForAcknowledgments(30s)) {
+    std::cerr << "foreign_publisher: not acknowledged within 30 s\n";
+    return 1;
+  }
+  std::cout << "published " << written << std::endl;
+  return 0;
+}
+
 std::vector<msg::ProcessStatus> StatusSpam() {
   std::vector<msg::ProcessStatus> out;
   for (uint32_t id = 300; id < 2300; ++id) {
@@ -182,11 +216,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"garbage-segments", "unknown-task-segment", "wrong-shape-weights",
                              "hostile-segments", "hostile-labelled", "foreign-weights",
                              "far-future-weights", "unadmitted-segments", "unadmitted-labelled",
-                             "status-spam"}));
+                             "flood-labelled", "status-spam"}));
   app.add_option("--readers", readers, "readers to wait for before publishing");
   app.add_option("--task", task, "weights and labelled segments: the run's (H1) task");
   double seconds = 0;
-  app.add_option("--seconds", seconds, "status-spam: seconds to keep the statuses published");
+  app.add_option("--seconds", seconds,
+                 "status-spam: seconds to keep the statuses published; flood-labelled: seconds to "
+                 "flood");
   CLI11_PARSE(app, argc, argv);
   try {
     auto participant = transport::Participant::Create(config);
@@ -207,6 +243,7 @@ int main(int argc, char** argv) {
                      readers);
     }
     if (kind == "status-spam") return Publish(participant, StatusSpam(), readers, seconds);
+    if (kind == "flood-labelled") return Flood(participant, task, readers, seconds);
     // H1: 51 observations, 19 actions (actors/sim/registry.h).
     if (kind == "foreign-weights") {
       return Publish(participant, std::vector{Weights(task, 51, 19, kForeignLearner, 2)}, readers);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <unordered_set>
 
 #include "common/log.h"
 #include "common/shutdown.h"
@@ -232,28 +233,30 @@ class CycloneReader final : public ReaderImpl<T> {
     DeleteEntity(topic_, "topic " + topic_name_);
   }
 
-  // Takes the serialized samples (dds_takecdr) and deserializes each straight into a T: no
-  // intermediate C struct (convert.h).
+  // Takes the serialized samples (dds_takecdr_instance) and deserializes each straight into a T:
+  // no intermediate C struct (convert.h). Round robin over the instances (docs/transport.md §7), as
+  // the Fast DDS reader: one sample of each instance that holds data in turn, until `max_samples`.
+  // Cyclone's take serves the instance that has held data longest, all of its samples first, so one
+  // writer's backlog held back every other writer's samples.
   size_t TakeAvailable(std::vector<T>& out, size_t max_samples) override {
-    constexpr size_t kBatch = 16;
+    LearnInstances();
     size_t taken = 0;
-    while (taken < max_samples) {
-      ddsi_serdata* samples[kBatch] = {};
-      dds_sample_info_t infos[kBatch];
-      const auto want = static_cast<uint32_t>(std::min(kBatch, max_samples - taken));
-      const dds_return_t n = dds_takecdr(reader_, samples, want, infos, DDS_ANY_STATE);
-      if (n < 0) {
-        common::WarnOnce(fmt::format("transport.cyclone.take.{}", topic_name_),
-                         fmt::format("Cyclone DDS: take on {} failed: {}; the reader keeps going",
-                                     topic_name_, dds_strretcode(n)));
-        break;
+    while (taken < max_samples && !active_.empty()) {
+      if (cursor_ >= active_.size()) cursor_ = 0;
+      const dds_instance_handle_t instance = active_[cursor_];
+      ddsi_serdata* sample = nullptr;
+      dds_sample_info_t info;
+      const dds_return_t n =
+          dds_takecdr_instance(reader_, &sample, 1, &info, instance, DDS_ANY_STATE);
+      if (n <= 0) {  // the instance is empty (0) or gone (< 0): learnt again when data comes
+        active_set_.erase(instance);
+        active_.erase(active_.begin() + static_cast<std::ptrdiff_t>(cursor_));
+        continue;
       }
-      for (dds_return_t i = 0; i < n; ++i) {
-        // An invalid sample is an instance state change (a writer went away): no data.
-        if (infos[i].valid_data && Deserialize(*samples[i], out)) ++taken;
-        ddsi_serdata_unref(samples[i]);
-      }
-      if (static_cast<uint32_t>(n) < want) break;
+      // An invalid sample is an instance state change (a writer went away): no data.
+      if (info.valid_data && Deserialize(*sample, out)) ++taken;
+      ddsi_serdata_unref(sample);
+      ++cursor_;
     }
     return taken;
   }
@@ -294,12 +297,41 @@ class CycloneReader final : public ReaderImpl<T> {
     return false;
   }
 
+  // Adds the instances of the samples that arrived since the last call to active_: reads them
+  // (which marks them read, and costs a reference each) without taking them.
+  void LearnInstances() {
+    constexpr uint32_t kBatch = 64;
+    for (;;) {
+      ddsi_serdata* samples[kBatch] = {};
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n =
+          dds_readcdr(reader_, samples, kBatch, infos, DDS_NOT_READ_SAMPLE_STATE);
+      if (n < 0) {
+        common::WarnOnce(fmt::format("transport.cyclone.read.{}", topic_name_),
+                         fmt::format("Cyclone DDS: read on {} failed: {}; the reader keeps going",
+                                     topic_name_, dds_strretcode(n)));
+        return;
+      }
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (active_set_.insert(infos[i].instance_handle).second) {
+          active_.push_back(infos[i].instance_handle);
+        }
+        ddsi_serdata_unref(samples[i]);
+      }
+      if (static_cast<uint32_t>(n) < kBatch) return;
+    }
+  }
+
   std::string topic_name_;
   MatchCount matched_;
   dds_entity_t topic_ = 0;
   dds_entity_t reader_ = 0;
   dds_entity_t guard_ = 0;    // set on shutdown
   dds_entity_t waitset_ = 0;  // read condition (any sample present) + guard
+  // Instances that may hold data, in the order they are served, and where the next take starts.
+  std::vector<dds_instance_handle_t> active_;
+  std::unordered_set<dds_instance_handle_t> active_set_;
+  size_t cursor_ = 0;
   int shutdown_callback_ = -1;
 };
 

@@ -3,6 +3,7 @@
 // samples are (de)serialized straight from/into the application's objects.
 #include <fmt/format.h>
 
+#include <fastdds/dds/core/UserAllocatedSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -134,26 +135,37 @@ class FastDdsReader final : public ReaderImpl<T>, private dds::DataReaderListene
   FastDdsReader(FastDdsParticipant& participant, const TopicSpec& spec);
   ~FastDdsReader() override;
 
+  // Round robin over the instances (docs/transport.md §7): one sample of the next instance that
+  // holds data after the one the previous take ended on, wrapping, until `max_samples`. Fast DDS's
+  // take_next_sample serves the instances in handle order, so one writer's backlog came first on
+  // every call and held back every other writer's samples.
   size_t TakeAvailable(std::vector<T>& out, size_t max_samples) override {
     {
       std::lock_guard lock(events_->mu);
       seen_ = events_->count;
     }
     size_t taken = 0;
-    dds::SampleInfo info;
     while (taken < max_samples) {
       out.emplace_back();
-      const ReturnCode_t rc = reader_->take_next_sample(&out.back(), &info);
+      void* slot = &out.back();  // deserialized in place
+      dds::UserAllocatedSequence data(&slot, 1);
+      infos_.length(0);  // Fast DDS requires both collections to be of equal length
+      const ReturnCode_t rc = reader_->take_next_instance(data, infos_, 1, cursor_);
+      if (rc == ReturnCode_t::RETCODE_NO_DATA) {
+        out.pop_back();
+        if (cursor_ == dds::HANDLE_NIL) break;  // no instance holds data
+        cursor_ = dds::HANDLE_NIL;              // none after the cursor: wrap
+        continue;
+      }
       if (rc != ReturnCode_t::RETCODE_OK) {
         out.pop_back();
-        if (rc != ReturnCode_t::RETCODE_NO_DATA) {
-          common::WarnOnce(fmt::format("transport.fastdds.take.{}", topic_name_),
-                           fmt::format("Fast DDS: take on {} failed: {}; the reader keeps going",
-                                       topic_name_, ReturnCodeName(rc)));
-        }
+        common::WarnOnce(fmt::format("transport.fastdds.take.{}", topic_name_),
+                         fmt::format("Fast DDS: take on {} failed: {}; the reader keeps going",
+                                     topic_name_, ReturnCodeName(rc)));
         break;
       }
-      if (!info.valid_data) {  // instance state change (a writer went away), not a sample
+      cursor_ = infos_[0].instance_handle;
+      if (!infos_[0].valid_data) {  // instance state change (a writer went away), not a sample
         out.pop_back();
         continue;
       }
@@ -189,6 +201,8 @@ class FastDdsReader final : public ReaderImpl<T>, private dds::DataReaderListene
   MatchCount matched_;
   std::shared_ptr<DataEvents> events_ = std::make_shared<DataEvents>();
   uint64_t seen_ = 0;  // events_->count when the last TakeAvailable began
+  dds::SampleInfoSeq infos_{1};
+  dds::InstanceHandle_t cursor_ = dds::HANDLE_NIL;  // instance the last sample was taken from
   int shutdown_callback_ = -1;
 };
 

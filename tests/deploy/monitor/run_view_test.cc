@@ -9,6 +9,7 @@ namespace flam::monitor {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 msg::ProcessStatus Status(const std::string& role, uint32_t id, uint32_t weights,
                           const std::vector<std::pair<std::string, double>>& metrics = {}) {
@@ -131,6 +132,15 @@ TEST(RunViewTest, NewerStatusReplacesTheOld) {
   EXPECT_EQ(view.Processes()[0]->weights_version, 2u);
   EXPECT_DOUBLE_EQ(view.Processes()[0]->Metric("updates_per_s"), 3.0);
   EXPECT_THAT(view.RenderTable("r", 1.0, 200, false), HasSubstr("3.00"));
+}
+
+TEST(RunViewTest, ALearnerHoldingAnActorToItsFairShareSaysSo) {
+  RunView view;
+  view.Update(Status("learner", 0, 1), 0.0);
+  EXPECT_THAT(view.RenderTable("r", 0.0, 200, false), Not(HasSubstr("fair share")));
+  view.Update(Status("learner", 0, 2, {{"segments_over_share", 4700}}), 1.0);
+  EXPECT_THAT(view.RenderTable("r", 1.0, 200, false),
+              HasSubstr("learner 0: 4700 segment(s) of actors beyond their fair share"));
 }
 
 TEST(RunViewTest, EmptyRunSaysHowToFindIt) {

@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <set>
+
 namespace flam::learner {
 namespace {
 
@@ -137,6 +141,108 @@ msg::LabelledSegment Labelled() {
   s.expected_return(750.0f);   // q of the locomotion tasks (paper §IV-A)
   s.max_episode_length(1000);  // l_e
   return s;
+}
+
+// Actors that each send a 100-step segment every `period_s` seconds, episodes of 10 segments, for
+// `seconds`; every segment goes through the gate as the learner's ingest does (Knows: nothing of
+// the episode ingested before). Returns the steps admitted per actor after `count_from_s`.
+struct Sender {
+  uint32_t actor;
+  double period_s;
+  double stop_s = 1e9;  // sends nothing from then on
+};
+std::map<uint32_t, double> Simulate(ShareGate& gate, const std::vector<Sender>& senders,
+                                    double seconds, double count_from_s,
+                                    std::map<uint32_t, double>* offered = nullptr) {
+  constexpr uint32_t kSteps = 100, kSegments = 10;
+  std::map<uint32_t, double> admitted, next_s;
+  std::map<uint32_t, uint64_t> episode;
+  std::map<uint32_t, uint32_t> index;
+  std::set<std::pair<uint32_t, uint64_t>> known;
+  for (double t = 0; t < seconds; t += 0.01) {
+    for (const Sender& s : senders) {
+      if (t < next_s[s.actor] || t >= s.stop_s) continue;
+      next_s[s.actor] = t + s.period_s;
+      const uint32_t i = index[s.actor];
+      const SegmentId id{s.actor, episode[s.actor],  i, uint64_t{i} * kSteps,
+                         kSteps,  i == kSegments - 1};
+      const bool is_new = known.count({id.actor, id.episode}) == 0;
+      if (gate.Admit(id, is_new, t)) {
+        known.insert({id.actor, id.episode});
+        gate.Add(id.actor, kSteps, t);
+        if (t >= count_from_s) admitted[s.actor] += kSteps;
+      }
+      if (offered != nullptr && t >= count_from_s) (*offered)[s.actor] += kSteps;
+      if (id.last) {
+        ++episode[s.actor];
+        index[s.actor] = 0;
+      } else {
+        ++index[s.actor];
+      }
+    }
+  }
+  return admitted;
+}
+
+// Issue 14: one writer cannot take the step budget from the others. A flooder at 10x the rate of
+// two actors gets about factor x their mean (at most that plus the slack and one episode), and the
+// two lose nothing.
+TEST(ShareGateTest, AFloodingActorGetsAtMostItsShareAndTheOthersLoseNothing) {
+  ShareGate gate(3);
+  std::map<uint32_t, double> offered;
+  const auto got = Simulate(gate, {{0, 1.0}, {1, 1.0}, {7, 0.1}}, 900, 300, &offered);
+  EXPECT_EQ(got.at(0), offered.at(0));
+  EXPECT_EQ(got.at(1), offered.at(1));
+  const double mean = (got.at(0) + got.at(1)) / 2;
+  EXPECT_LE(got.at(7), 3.5 * mean) << "offered " << offered.at(7);
+  EXPECT_GE(got.at(7), 2.5 * mean) << "held back below its share";
+  EXPECT_LT(got.at(7), 0.4 * offered.at(7));
+}
+
+TEST(ShareGateTest, AnActorAloneOrLeftAloneIsNeverHeldBack) {
+  ShareGate alone(3);
+  std::map<uint32_t, double> offered;
+  const auto got_alone = Simulate(alone, {{0, 0.05}}, 300, 0, &offered);
+  EXPECT_EQ(got_alone.at(0), offered.at(0));
+  // Its peer stops at 100 s; the peer's tally, decaying, must not hold the remaining one back.
+  ShareGate left(3);
+  offered.clear();
+  const auto got_left = Simulate(left, {{0, 1.0}, {1, 1.0, 100}}, 400, 0, &offered);
+  EXPECT_EQ(got_left.at(0), offered.at(0));
+}
+
+TEST(ShareGateTest, ActorsOfUnequalSpeedWithinTheFactorAreNotHeldBack) {
+  ShareGate gate(3);
+  std::map<uint32_t, double> offered;
+  const auto got = Simulate(gate, {{0, 1.0}, {1, 0.5}, {2, 1.5}}, 600, 0, &offered);
+  for (uint32_t a : {0u, 1u, 2u}) EXPECT_EQ(got.at(a), offered.at(a)) << "actor " << a;
+  ShareGate off(0);
+  offered.clear();
+  const auto unbounded = Simulate(off, {{0, 1.0}, {7, 0.01}}, 200, 0, &offered);
+  EXPECT_EQ(unbounded.at(7), offered.at(7)) << "factor 0 bounds nothing";
+}
+
+// The decision is made at an episode's first segment: a started episode is taken whole, a refused
+// one is refused whole, and its last segment ends the refusal.
+TEST(ShareGateTest, EpisodesAreTakenOrRefusedWhole) {
+  ShareGate gate(1);
+  gate.Add(0, 100, 0);
+  gate.Add(7, 100 + ShareGate::kSlackSteps, 0);
+  const SegmentId start{7, 1, 0, 0, 10, false}, middle{7, 1, 1, 10, 10, false},
+      last{7, 1, 2, 20, 10, true};
+  EXPECT_TRUE(gate.Admit(start, true, 0)) << "within factor x mean + slack";
+  gate.Add(7, 500, 0);
+  EXPECT_TRUE(gate.Admit(middle, false, 0)) << "a started episode is taken whole";
+  const SegmentId next{7, 2, 0, 0, 10, false};
+  EXPECT_FALSE(gate.Admit(next, true, 0));
+  EXPECT_FALSE(gate.Admit({7, 2, 1, 10, 10, false}, false, 0)) << "refused whole";
+  EXPECT_FALSE(gate.Admit({7, 2, 2, 20, 10, true}, false, 0));
+  EXPECT_TRUE(gate.Admit(last, false, 0)) << "episode 1 is still taken";
+  // Later, with the flood decayed and actor 0 still sending, a new episode is taken again.
+  gate.Add(0, 100, 300);
+  EXPECT_NEAR(gate.Recent(7, 300), 1600 * std::exp(-300 / ShareGate::kWindowS), 1e-6);
+  EXPECT_TRUE(gate.Admit({7, 3, 0, 0, 10, false}, true, 300));
+  EXPECT_FALSE(gate.MeanOfOthers(0, 1000).has_value()) << "actor 7 went away";
 }
 
 TEST(TrainingRewardsTest, UsesTheLabelledRewardOrRecombinesEquation7) {

@@ -12,6 +12,7 @@
 
 #include "common/csv.h"
 #include "common/shutdown.h"
+#include "learner/service/ingest.h"
 #include "learner/service/update_schedule.h"
 #include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
@@ -281,6 +282,65 @@ TEST_F(LearnerServiceTest, AShutdownCheckpointsWhatWasIngested) {
   EXPECT_EQ(resumed.Stats().env_steps_ingested, 80);
   EXPECT_EQ(resumed.Stats().updates, 80);
   EXPECT_EQ(resumed.Stats().replay_transitions, 80);
+}
+
+// Issue 14: one writer cannot take the others' share of the steps trained on. Four actors send an
+// episode every 100 ms each; a fifth (an id the run admits) sends one every 5 ms, 20 times their
+// rate. The learner trains on every episode of the four, and on at most fair_share_factor (3)
+// times their mean steps of the fifth's, plus ShareGate's slack and one episode (and 20% for the
+// tallies' decay over the run); what it refused is counted.
+TEST_F(LearnerServiceTest, AFloodingActorIsKeptToItsFairShareAndTheOthersLoseNothing) {
+  // Cyclone: Fast DDS delivers within one process without flow control, and this writer outruns a
+  // busy reader (process_test_support.h).
+  config_.transport.dds = "cyclone";
+  watcher_.reset();
+  writer_.reset();
+  peer_ = transport::Participant::Create(config_.transport);
+  writer_ = std::make_unique<transport::Writer<msg::LabelledSegment>>(peer_);
+  watcher_ = std::make_unique<flam::testing::StatusWatcher>(peer_);
+  LearnerSettings& l = config_.learner;
+  l.steps = 0;  // until stopped
+  l.max_update_lag = 0;
+  l.update_ratio = 0.01;  // ingest is not what limits the flood here
+  ASSERT_EQ(l.fair_share_factor, 3.0) << "the bound below is the default's";
+  LearnerService learner(config_, transport::Participant::Create(config_.transport), registry_);
+  std::thread run([&] { learner.Run(); });
+  ASSERT_TRUE(writer_->WaitForReaders(1, kWait));
+  constexpr uint32_t kFlooder = 9;
+  std::map<uint32_t, int> sent;
+  const auto start = std::chrono::steady_clock::now();
+  for (int tick = 0; tick < 1000; ++tick) {
+    Send(Episode(kFlooder, 1000 + static_cast<uint64_t>(tick)));
+    ++sent[kFlooder];
+    if (tick % 20 == 0) {
+      for (uint32_t a = 1; a <= 4; ++a) {
+        Send(Episode(a, static_cast<uint64_t>(tick / 20)));
+        ++sent[a];
+      }
+    }
+    std::this_thread::sleep_until(start + (tick + 1) * 5ms);
+  }
+  int episodes = 0;
+  for (const auto& [actor, n] : sent) episodes += n;
+  ASSERT_TRUE(WaitMetric("segments_in", 3.0 * episodes)) << "not every segment arrived";
+  const auto status = watcher_->WaitFor(
+      "learner", 0, [](const auto&) { return true; }, kWait);
+  common::RequestShutdown();
+  run.join();
+
+  std::map<uint32_t, int> trained;
+  const common::CsvTable log = common::ReadCsv(run_dir_ / "log.csv");
+  for (const auto& row : log.rows) ++trained[static_cast<uint32_t>(row[log.Column("actor")])];
+  double real_mean = 0;
+  for (uint32_t a = 1; a <= 4; ++a) {
+    EXPECT_EQ(trained[a], sent[a]) << "actor " << a << " lost episodes to the flood";
+    real_mean += kEpisode * trained[a] / 4.0;
+  }
+  const double flood = kEpisode * trained[kFlooder];
+  EXPECT_LE(flood, 1.2 * (3 * real_mean + ShareGate::kSlackSteps + kEpisode))
+      << "offered " << kEpisode * sent[kFlooder];
+  EXPECT_GE(flood, 2 * real_mean) << "held back below its share";
+  EXPECT_EQ(MetricOf(*status, "segments_over_share"), 3.0 * (sent[kFlooder] - trained[kFlooder]));
 }
 
 // Nothing lost on a resume: an episode still arriving when the learner checkpointed continues in

@@ -184,17 +184,20 @@ bool ShareGate::Admit(const SegmentId& id, bool new_episode, double now_s) {
 
 void ShareGate::Add(uint32_t actor, uint32_t steps, double now_s) {
   Tally& t = tallies_[actor];
-  t.steps = t.steps * std::exp(-(now_s - t.at_s) / kWindowS) + steps;
+  t.steps = Decayed(t, now_s) + steps;
   t.at_s = now_s;
   if (tallies_.size() > 1024) {  // forget actors gone for 10 windows
     std::erase_if(tallies_, [&](const auto& kv) { return now_s - kv.second.at_s > 10 * kWindowS; });
   }
 }
 
+double ShareGate::Decayed(const Tally& t, double now_s) {
+  return t.steps * std::exp(-(now_s - t.at_s) / kWindowS);
+}
+
 double ShareGate::Recent(uint32_t actor, double now_s) const {
   const auto it = tallies_.find(actor);
-  if (it == tallies_.end()) return 0;
-  return it->second.steps * std::exp(-(now_s - it->second.at_s) / kWindowS);
+  return it == tallies_.end() ? 0 : Decayed(it->second, now_s);
 }
 
 std::optional<double> ShareGate::MeanOfOthers(uint32_t actor, double now_s) const {
@@ -202,7 +205,7 @@ std::optional<double> ShareGate::MeanOfOthers(uint32_t actor, double now_s) cons
   int n = 0;
   for (const auto& [other, t] : tallies_) {
     if (other == actor || now_s - t.at_s > kWindowS / 2) continue;
-    sum += t.steps * std::exp(-(now_s - t.at_s) / kWindowS);
+    sum += Decayed(t, now_s);
     ++n;
   }
   if (n == 0) return std::nullopt;

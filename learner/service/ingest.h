@@ -134,6 +134,7 @@ class ShareGate {
     double steps = 0;  // decayed to `at_s`
     double at_s = 0;
   };
+  static double Decayed(const Tally& t, double now_s);  // the tally's steps decayed to `now_s`
   double factor_;
   std::map<uint32_t, Tally> tallies_;
   std::set<std::pair<uint32_t, uint64_t>> refused_;  // (actor, episode) refused at its start

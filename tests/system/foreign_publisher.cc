@@ -25,8 +25,7 @@
 //   unadmitted-segments   8 segments of actors 5000-5007 (foreign_writer at the reward service)
 //   unadmitted-labelled   8 labelled segments of actors 5000-5007, R = Eq. 7, straight to the
 //                         learner (foreign_writer)
-//   flood-labelled        labelled episodes of one segment (l_s = 50 steps, R = Eq. 7) of actor
-//   208,
+//   flood-labelled        one-segment labelled episodes (l_s = 50 steps, R = Eq. 7) of actor 208,
 //                         an id the run admits, straight to the learner, as fast as it takes them,
 //                         for --seconds: the learner must keep it to its fair share of the steps
 //                         (learner.fair_share_factor) and go on training on the real actors
@@ -132,7 +131,7 @@ int Flood(std::shared_ptr<transport::Participant> participant, const std::string
   s.header().task_id(task);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   uint64_t written = 0;
-  // Episode ids far above the real actors' (which start at 0 and grow by restarts).
+  // Episode ids of its own: actor 208 is nobody else's.
   for (uint64_t episode = 1'000'000; std::chrono::steady_clock::now() < end; ++episode) {
     s.header().episode_id(episode);
     if (writer.Write(s)) ++written;

@@ -45,6 +45,19 @@ if(FLAM_WITH_SIM)
     message(FATAL_ERROR "FLAM-DDS: MuJoCo was not found. Install the Debian package 'libmujoco-dev' "
                         "(or run deploy/install-deps.sh).")
   endif()
+  # Rendering (render/): EGL headers (the library is opened at run time) and FFmpeg's libraries.
+  find_path(FLAM_EGL_INCLUDE_DIR EGL/egl.h)
+  if(NOT FLAM_EGL_INCLUDE_DIR)
+    message(FATAL_ERROR "FLAM-DDS: EGL/egl.h was not found. Install the Debian package 'libegl-dev' "
+                        "(or run deploy/install-deps.sh).")
+  endif()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(FLAM_LIBAV QUIET IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+  if(NOT FLAM_LIBAV_FOUND)
+    message(FATAL_ERROR "FLAM-DDS: FFmpeg's libraries were not found. Install the Debian packages "
+                        "'libavcodec-dev libavformat-dev libavutil-dev libswscale-dev' (or run "
+                        "deploy/install-deps.sh).")
+  endif()
   add_library(flam_mujoco INTERFACE)
   target_link_libraries(flam_mujoco INTERFACE ${FLAM_MUJOCO_LIBRARY})
   target_include_directories(flam_mujoco SYSTEM INTERFACE ${FLAM_MUJOCO_INCLUDE_DIR})

@@ -15,6 +15,9 @@ PACKAGES=(
   libddsc0debian openssl libssl-dev
   # simulation, math, learning (libtorch is only fast with an optimized BLAS)
   libmujoco-dev libeigen3-dev libtorch-dev libopenblas0-openmp
+  # rendering (render/): headless EGL with Mesa's software renderer, FFmpeg's libraries for H.264 MP4
+  libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libavcodec-dev libavformat-dev libavutil-dev
+  libswscale-dev
   # small libraries
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libtinyxml2-dev
   # tests and benchmarks

@@ -6,7 +6,7 @@ flam_library(flam_actor
     segment_builder.cc
     weights_receiver.cc
   DEPS
-    flam_sim flam_learner flam_status flam_transport flam_common
+    flam_sim flam_learner flam_status flam_transport flam_common flam_render_episode
 )
 
 flam_executable(flam-actor

@@ -4,6 +4,8 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <limits>
 #include <random>
 #include <thread>
@@ -20,6 +22,7 @@
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "learner/tdmpc2/runtime.h"
+#include "render/episode/episode_recorder.h"
 
 namespace flam::actor {
 namespace names = msg::status;
@@ -79,6 +82,8 @@ struct Actor::Impl {
   void StartEpisode(EnvSlot& slot, uint32_t env_index);
   // One step of `slot`; returns true when its episode ended (by the env).
   bool Step(EnvSlot& slot, uint32_t env_index);
+  // The evaluation video's frame of the state `slot` just reached; finishes the video at the end.
+  void RecordStep(EnvSlot& slot, uint32_t env_index, double reward, bool ended);
   void PushReady(EnvSlot& slot);
   void ApplyWeights(std::unique_ptr<PolicySet> set);
   void WriterLoop();
@@ -126,6 +131,9 @@ struct Actor::Impl {
   bool stale_logged = false;
   std::atomic<uint32_t> applied_version{0};
   std::vector<double> eval_returns;  // --eval: the task return of every finished episode
+  // --eval with video_dir: env 0's first video_episodes episodes as MP4s (stepping thread).
+  std::unique_ptr<render::EpisodeRecorder> recorder;
+  int videos_started = 0;
 };
 
 Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Participant> p,
@@ -176,6 +184,22 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
     slots.push_back(std::move(slot));
   }
   episode_id_base = EpisodeIdBase(a.episode_id_base);
+  if (!a.video_dir.empty()) {
+    if (!a.eval) {
+      throw std::invalid_argument(
+          "actor.video_dir records evaluation episodes: use it with --eval");
+    }
+    if (a.video_width % 2 != 0 || a.video_height % 2 != 0) {
+      throw std::invalid_argument("actor.video_width and actor.video_height must be even");
+    }
+    render::RenderSettings rs;
+    rs.width = a.video_width;
+    rs.height = a.video_height;
+    render::VideoSettings vs;
+    vs.fps = 1.0 / slots.front().env->spec().control_dt;
+    if (!slots.front().env->spec().has_robot_pose()) rs.camera.track_body = "";
+    recorder = std::make_unique<render::EpisodeRecorder>(rs, vs);
+  }
   learner::ConfigureRuntime(a.threads, 0);
   receiver = std::make_unique<WeightsReceiver>(
       participant, WeightsTarget{cfg.run.task, obs_dim, action_dim, a.envs, a.id, cfg.run.seed,
@@ -295,6 +319,32 @@ void Actor::Impl::StartEpisode(EnvSlot& slot, uint32_t env_index) {
   slot.env->WriteRobotPose(slot.pose);
   slot.builder->BeginEpisode(episode_id, seed, a.eval, slot.obs, slot.pose);
   slot.t0 = true;
+  if (recorder && env_index == 0 && videos_started < a.video_episodes && policy) {
+    ++videos_started;
+    const std::string name =
+        videos_started == 1
+            ? fmt::format("step-{:06d}.mp4", policy->learner_env_steps)
+            : fmt::format("step-{:06d}-{}.mp4", policy->learner_env_steps, videos_started);
+    const std::vector<render::OverlayLine> header = {
+        {"task", cfg.run.task},
+        {"weights", fmt::format("v{} ({} env steps, {})", policy->version,
+                                policy->learner_env_steps, a.acting)}};
+    if (recorder->Begin(slot.env->model(), std::filesystem::path(a.video_dir) / name, header)) {
+      recorder->Frame(slot.env->data(), 0, std::nan(""), 0);
+    }
+  }
+}
+
+void Actor::Impl::RecordStep(EnvSlot& slot, uint32_t env_index, double reward, bool ended) {
+  if (!recorder || env_index != 0 || !recorder->recording()) return;
+  recorder->Frame(slot.env->data(), slot.builder->episode_steps(), reward,
+                  slot.builder->episode_return());
+  if (ended) {
+    if (const auto path = recorder->End()) {
+      spdlog::info("actor {}: evaluation video {} ({:.1f} s of rendering so far)", a.id,
+                   path->string(), recorder->seconds());
+    }
+  }
 }
 
 void Actor::Impl::PushReady(EnvSlot& slot) {
@@ -330,6 +380,7 @@ bool Actor::Impl::Step(EnvSlot& slot, uint32_t env_index) {
                                  "(further errors are only counted as env_errors)",
                                  a.id, e.what()));
     slot.builder->EndEpisodeTruncated();
+    if (recorder && env_index == 0) recorder->End();
     PushReady(slot);
     return false;
   }
@@ -339,6 +390,7 @@ bool Actor::Impl::Step(EnvSlot& slot, uint32_t env_index) {
                         acted_version, r->terminated, r->truncated);
   env_steps.Add();
   const bool ended = !slot.builder->in_episode();
+  RecordStep(slot, env_index, r->reward, ended);
   if (ended) {
     episodes.Add();
     status->AddReturn(static_cast<float>(slot.builder->episode_return()));

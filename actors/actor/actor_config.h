@@ -24,7 +24,11 @@ struct ActorSettings {
   int wait_for_readers = 0;      // segment readers to wait for before stepping (0: none)
   bool eval = false;             // --eval: evaluation episodes with the current weights
   int episodes = 10;             // --episodes: evaluation episodes before exiting
-  double flush_timeout_s = 10;   // shutdown: bound on publishing the last segments and acks
+  std::string video_dir;         // --eval: MP4s of the first evaluation episodes here ("": none)
+  int video_episodes = 1;        // evaluation episodes recorded (env 0's first ones)
+  int video_width = 640;
+  int video_height = 480;
+  double flush_timeout_s = 10;  // shutdown: bound on publishing the last segments and acks
   int status_period_ms = 1000;
   int recent_returns = 20;
   double stale_weights_s = 30;  // behind the learner's newest weights this long: logged, flagged
@@ -57,6 +61,13 @@ struct ActorSettings {
     v.Field("eval", eval, "run evaluation episodes with the current weights, then exit (--eval)");
     v.Field("episodes", episodes, "evaluation episodes to run (--episodes)",
             Range<int>{1, 1'000'000});
+    v.Field("video_dir", video_dir,
+            "with --eval: write an MP4 of the first evaluation episode(s) here, named "
+            "step-<the learner's env steps>.mp4 (\"\": none; docs/render.md)");
+    v.Field("video_episodes", video_episodes, "evaluation episodes recorded when video_dir is set",
+            Range<int>{1, 1000});
+    v.Field("video_width", video_width, "evaluation video width (even)", Range<int>{16, 8192});
+    v.Field("video_height", video_height, "evaluation video height (even)", Range<int>{16, 8192});
     v.Field("flush_timeout_s", flush_timeout_s,
             "shutdown: seconds to keep publishing the last segments and await their acks",
             Range<double>{0, 3600});

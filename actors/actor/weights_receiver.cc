@@ -72,6 +72,7 @@ std::unique_ptr<PolicySet> BuildPolicySet(const msg::PolicyWeights& w, const Wei
   auto set = std::make_unique<PolicySet>();
   set->version = w.header().policy_version();
   set->act_randomly = w.act_randomly();
+  set->learner_env_steps = w.learner_env_steps();
   set->send_time_ns = w.header().send_time_ns();
   for (int env = 0; env < t.envs; ++env) {
     set->policies.push_back(std::make_unique<learner::ActingPolicy>(

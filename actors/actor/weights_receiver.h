@@ -25,8 +25,9 @@ namespace flam::actor {
 // planner's warm start and its noise stream, so environments do not share one).
 struct PolicySet {
   uint32_t version = 0;
-  bool act_randomly = true;   // the learner is still in its seed phase
-  uint64_t send_time_ns = 0;  // the learner's CLOCK_REALTIME when it wrote the sample
+  bool act_randomly = true;        // the learner is still in its seed phase
+  uint64_t learner_env_steps = 0;  // env steps the learner had trained on when it exported them
+  uint64_t send_time_ns = 0;       // the learner's CLOCK_REALTIME when it wrote the sample
   std::vector<std::unique_ptr<learner::ActingPolicy>> policies;
 };
 

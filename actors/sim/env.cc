@@ -218,4 +218,15 @@ void Env::WriteRobotPose(std::span<float, msg::kRobotPoseDim> pose) const {
   }
 }
 
+void Env::WriteQposFromRobotPose(std::span<const float, msg::kRobotPoseDim> pose,
+                                 std::span<double> qpos) const {
+  if (qpos.size() != static_cast<size_t>(model_->nq)) {
+    throw EnvError("a qpos of " + std::to_string(qpos.size()) + " entries for a model with nq " +
+                   std::to_string(model_->nq));
+  }
+  for (size_t k = 0; k < msg::kRobotPoseDim; ++k) {
+    if (const int adr = pose_qpos_adr_[k]; adr >= 0) qpos[adr] = pose[k];
+  }
+}
+
 }  // namespace flam::sim

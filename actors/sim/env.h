@@ -92,6 +92,12 @@ class Env {
   // name.
   void WriteRobotPose(std::span<float, msg::kRobotPoseDim> pose) const;
 
+  // The inverse: writes a robot pose (same layout) into `qpos` (size nq) at the entries the pose
+  // names; the other entries (hand joints, objects) are left as they are. For replaying recorded
+  // poses (flam-render). Throws EnvError on a wrong qpos size.
+  void WriteQposFromRobotPose(std::span<const float, msg::kRobotPoseDim> pose,
+                              std::span<double> qpos) const;
+
   // Overwrites qpos and qvel (sizes nq and nv) and, if given, ctrl (size nu; else it is kept), runs
   // mj_forward, and evaluates observation, reward and termination at that state without advancing
   // the episode. For tests, tools and crafted states. Stateful tasks (maze stages) update their

@@ -63,6 +63,67 @@ torch::Device DeviceFor(const std::string& name) {
   throw std::runtime_error("checkpoint '" + path.string() + "': " + why);
 }
 
+// One checkpoint file, opened and checked (format, version, spec); every entry read through it is
+// checked for its type, and every failure names the file and the entry.
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& path) : path_(path) {
+    if (!std::filesystem::is_regular_file(path)) CheckpointError(path, "no such file");
+    try {
+      ar_.load_from(path.string());
+    } catch (const std::exception&) {
+      CheckpointError(path,
+                      "not a readable checkpoint (corrupt, truncated or not a torch archive)");
+    }
+    c10::IValue format;
+    if (!ar_.try_read("format", format) || !format.isString() ||
+        format.toStringRef() != kCheckpointFormat) {
+      CheckpointError(path, "not a FLAM TD-MPC2 checkpoint");
+    }
+    if (Int("version") != kCheckpointVersion) {
+      CheckpointError(path, "checkpoint version " + std::to_string(Int("version")) +
+                                " is not supported (expected " +
+                                std::to_string(kCheckpointVersion) + ")");
+    }
+    try {
+      spec_ = ParseModelSpec(String("spec"));
+    } catch (const std::invalid_argument& e) {
+      CheckpointError(path, e.what());
+    }
+  }
+
+  c10::IValue Value(const std::string& key) {
+    c10::IValue v;
+    if (!ar_.try_read(key, v)) CheckpointError(path_, "entry '" + key + "' is missing");
+    return v;
+  }
+  std::string String(const std::string& key) {
+    const c10::IValue v = Value(key);
+    if (!v.isString()) CheckpointError(path_, "entry '" + key + "' is not text");
+    return v.toStringRef();
+  }
+  int64_t Int(const std::string& key) {
+    const c10::IValue v = Value(key);
+    if (!v.isInt()) CheckpointError(path_, "entry '" + key + "' is not an integer");
+    return v.toInt();
+  }
+  torch::Tensor Tensor(const std::string& key, c10::IntArrayRef shape) {
+    torch::Tensor t;
+    if (!ar_.try_read(key, t)) CheckpointError(path_, "tensor '" + key + "' is missing");
+    if (t.sizes() != shape || t.scalar_type() != torch::kFloat32) {
+      CheckpointError(path_, "tensor '" + key + "' has the wrong shape or type");
+    }
+    return t;
+  }
+  const ModelSpec& spec() const { return spec_; }
+  torch::serialize::InputArchive& archive() { return ar_; }
+
+ private:
+  std::filesystem::path path_;
+  torch::serialize::InputArchive ar_;
+  ModelSpec spec_;
+};
+
 }  // namespace
 
 struct Agent::Impl {
@@ -352,53 +413,9 @@ struct Agent::Impl {
   }
 
   CheckpointExtras Load(const std::filesystem::path& path) {
-    if (!std::filesystem::is_regular_file(path)) CheckpointError(path, "no such file");
-    torch::serialize::InputArchive ar;
-    try {
-      ar.load_from(path.string());
-    } catch (const std::exception&) {
-      CheckpointError(path,
-                      "not a readable checkpoint (corrupt, truncated or not a torch archive)");
-    }
-    auto read_value = [&](const std::string& key) {
-      c10::IValue v;
-      if (!ar.try_read(key, v)) CheckpointError(path, "entry '" + key + "' is missing");
-      return v;
-    };
-    auto read_string = [&](const std::string& key) {
-      const c10::IValue v = read_value(key);
-      if (!v.isString()) CheckpointError(path, "entry '" + key + "' is not text");
-      return v.toStringRef();
-    };
-    auto read_int = [&](const std::string& key) {
-      const c10::IValue v = read_value(key);
-      if (!v.isInt()) CheckpointError(path, "entry '" + key + "' is not an integer");
-      return v.toInt();
-    };
-    auto read_tensor = [&](const std::string& key, c10::IntArrayRef shape) {
-      torch::Tensor t;
-      if (!ar.try_read(key, t)) CheckpointError(path, "tensor '" + key + "' is missing");
-      if (t.sizes() != shape || t.scalar_type() != torch::kFloat32) {
-        CheckpointError(path, "tensor '" + key + "' has the wrong shape or type");
-      }
-      return t;
-    };
-    c10::IValue format;
-    if (!ar.try_read("format", format) || !format.isString() ||
-        format.toStringRef() != kCheckpointFormat) {
-      CheckpointError(path, "not a FLAM TD-MPC2 checkpoint");
-    }
-    if (read_int("version") != kCheckpointVersion) {
-      CheckpointError(path, "checkpoint version " + std::to_string(read_int("version")) +
-                                " is not supported (expected " +
-                                std::to_string(kCheckpointVersion) + ")");
-    }
-    ModelSpec spec;
-    try {
-      spec = ParseModelSpec(read_string("spec"));
-    } catch (const std::invalid_argument& e) {
-      CheckpointError(path, e.what());
-    }
+    CheckpointReader reader(path);
+    torch::serialize::InputArchive& ar = reader.archive();
+    const ModelSpec& spec = reader.spec();
     if (!(spec.dims == dims)) {
       CheckpointError(path, "it was written for obs_dim " + std::to_string(spec.dims.obs_dim) +
                                 ", action_dim " + std::to_string(spec.dims.action_dim) +
@@ -411,19 +428,19 @@ struct Agent::Impl {
     const auto names = model.ParameterNames();
     std::vector<torch::Tensor> new_params, new_targets;
     for (size_t i = 0; i < params.size(); ++i) {
-      new_params.push_back(read_tensor("model." + names[i], params[i].sizes()));
+      new_params.push_back(reader.Tensor("model." + names[i], params[i].sizes()));
     }
     const auto tparams = TargetParameters();
     const auto tnames = TargetNames();
     for (size_t i = 0; i < tparams.size(); ++i) {
-      new_targets.push_back(read_tensor(tnames[i], tparams[i].sizes()));
+      new_targets.push_back(reader.Tensor(tnames[i], tparams[i].sizes()));
     }
-    const torch::Tensor new_scale = read_tensor("scale", scale.value().sizes());
-    const torch::Tensor new_prev_mean = read_tensor("prev_mean", planner.prev_mean().sizes());
-    const int64_t new_updates = read_int("updates");
-    const int64_t new_skipped = read_int("skipped");
-    const int64_t new_dropout_epoch = read_int("dropout_epoch");
-    const auto new_dropout_seed = static_cast<uint64_t>(read_int("dropout_seed"));
+    const torch::Tensor new_scale = reader.Tensor("scale", scale.value().sizes());
+    const torch::Tensor new_prev_mean = reader.Tensor("prev_mean", planner.prev_mean().sizes());
+    const int64_t new_updates = reader.Int("updates");
+    const int64_t new_skipped = reader.Int("skipped");
+    const int64_t new_dropout_epoch = reader.Int("dropout_epoch");
+    const auto new_dropout_seed = static_cast<uint64_t>(reader.Int("dropout_seed"));
     torch::Tensor cpu_state, device_state;
     if (!ar.try_read("rng.cpu", cpu_state)) CheckpointError(path, "entry 'rng.cpu' is missing");
     if (!device.is_cpu() && !ar.try_read("rng.device", device_state)) {
@@ -431,13 +448,13 @@ struct Agent::Impl {
     }
     std::mt19937_64 new_sample_rng;
     {
-      std::istringstream is(read_string("rng.sample"));
+      std::istringstream is(reader.String("rng.sample"));
       is >> new_sample_rng;
       if (!is) CheckpointError(path, "entry 'rng.sample' is not an mt19937_64 state");
     }
     CheckpointExtras extras;
     try {
-      const nlohmann::json ex = nlohmann::json::parse(read_string("extras"));
+      const nlohmann::json ex = nlohmann::json::parse(reader.String("extras"));
       extras.counters = ex.at("counters").get<std::map<std::string, int64_t>>();
       extras.text = ex.at("text").get<std::map<std::string, std::string>>();
     } catch (const nlohmann::json::exception& e) {
@@ -550,6 +567,23 @@ void Agent::LoadPolicyWeights(const ExportedPolicy& weights) {
   const auto online = impl_->OnlineQParameters();
   const auto target = impl_->TargetParameters();
   for (size_t i = 0; i < online.size(); ++i) target[i].copy_(online[i]);
+}
+
+ExportedPolicy PolicyFromCheckpoint(const std::filesystem::path& path) {
+  std::filesystem::path file = path;
+  if (std::filesystem::is_directory(file)) file /= "agent.pt";
+  CheckpointReader reader(file);
+  const ModelSpec& spec = reader.spec();
+  WorldModel model(spec.dims, torch::Device(torch::kCPU));
+  {
+    torch::NoGradGuard no_grad;
+    const auto params = model.Parameters();
+    const auto names = model.ParameterNames();
+    for (size_t i = 0; i < params.size(); ++i) {
+      params[i].copy_(reader.Tensor("model." + names[i], params[i].sizes()));
+    }
+  }
+  return ExportWorldModel(model, spec.planner);
 }
 
 }  // namespace flam::learner

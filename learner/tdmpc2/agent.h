@@ -102,4 +102,10 @@ class Agent {
   std::unique_ptr<Impl> impl_;
 };
 
+// The acting weights and spec stored in a checkpoint file written by SaveCheckpoint (or in the
+// agent.pt of a checkpoint directory), as PolicyWeights would carry them: for acting with a saved
+// agent outside the learner (flam-render). Throws std::runtime_error naming the file and the
+// problem, as LoadCheckpoint does.
+ExportedPolicy PolicyFromCheckpoint(const std::filesystem::path& path);
+
 }  // namespace flam::learner

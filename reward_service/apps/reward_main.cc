@@ -19,16 +19,7 @@ namespace {
 
 #if !FLAM_REWARD_WITH_DDS
 // Without the transport only --score exists; it reads the same `run` and `reward` sections.
-struct ScoreConfig {
-  flam::common::RunSection run;
-  flam::reward::RewardSection reward;
-  template <class V>
-  void Visit(V& v) {
-    v.Section("run", run);
-    v.Section("reward", reward);
-    for (const char* other : {"transport", "actor", "learner", "launch"}) v.Ignore(other);
-  }
-};
+using ScoreConfig = flam::reward::OfflineRewardConfig;
 #endif
 
 }  // namespace

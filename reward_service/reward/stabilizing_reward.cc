@@ -31,6 +31,10 @@ bool LookupTask(const RewardConfig& c, std::string_view task_id, TaskRewardParam
   return true;
 }
 
+int ComparedJoints(const RewardConfig& c) {
+  return c.distance == "world_pose" ? kWorldPoseJoints : kNumBodyAngles;
+}
+
 Distance ParseDistance(const RewardConfig& c) {
   if (c.distance == "joint_angles") return Distance::kJointAngles;
   if (c.distance != "world_pose") {

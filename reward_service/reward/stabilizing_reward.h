@@ -128,6 +128,10 @@ inline double CombinedReward(double r_t, const TaskRewardParams& p, double r_s) 
   return common::FlamReward(r_t, r_s, p.lambda, p.q, p.max_episode_length);
 }
 
+// The joints FrameScore::similar_joints counts: 12 for world_pose, the 19 H1 hinges
+// (mapping/human_to_robot.h kNumBodyAngles) for joint_angles.
+int ComparedJoints(const RewardConfig& c);
+
 struct FrameScore {
   int similar_joints = 0;  // joints with Gamma > 0 (of 12 for world_pose, of 19 for joint_angles)
   float f_s = 0;           // Eq. 3

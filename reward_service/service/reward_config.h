@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/config.h"
+#include "common/run_config.h"
 #include "reward_service/prior/motion_prior.h"
 #include "reward_service/reward/stabilizing_reward.h"
 
@@ -58,6 +59,19 @@ struct RewardSection {
             Range<int>{50, 600000});
     v.Field("max_segments", max_segments, "exit after this many labelled segments (0: never)",
             Range<int64_t>{0, int64_t{1} << 50});
+  }
+};
+
+// What the offline reward tools read of a run file: the run (seed, l_s) and the reward section
+// (flam-reward --score without the transport, flam-render).
+struct OfflineRewardConfig {
+  common::RunSection run;
+  RewardSection reward;
+  template <class V>
+  void Visit(V& v) {
+    v.Section("run", run);
+    v.Section("reward", reward);
+    for (const char* other : {"transport", "actor", "learner", "launch"}) v.Ignore(other);
   }
 };
 

@@ -254,8 +254,11 @@ TEST_F(LauncherTest, RunEvaluatesTheFinalWeightsAgainstRandomActions) {
   std::ofstream(bin / "flam-learner.say")
       << "[info] learner 0: budget spent; the final weights (version 7) stay published until the "
          "learner is stopped\n";
-  std::ofstream(bin / "flam-actor.say") << "[info] actor 100000: evaluation with weights version "
-                                           "7: mean task return 50.00 +- 5.00 over 10 episodes\n";
+  std::ofstream(bin / "flam-actor.say")
+      << "[info] actor 100000: evaluation video /runs/launcher/videos/step-004200.mp4 (9.5 s of "
+         "rendering so far)\n"
+      << "[info] actor 100000: evaluation with weights version 7: mean task return 50.00 +- 5.00 "
+         "over 10 episodes\n";
   std::ofstream(bin / "flam-env.say")
       << R"({"summary":true,"task":"h1-stand-v0","policy":"random","episodes":10,)"
       << R"("mean_return":15.5,"std_return":3.0})"
@@ -276,6 +279,12 @@ TEST_F(LauncherTest, RunEvaluatesTheFinalWeightsAgainstRandomActions) {
   EXPECT_THAT(actors, HasSubstr("--eval\n--episodes\n10\n"));
   EXPECT_THAT(actors, HasSubstr("actor.acting=mppi\n"));
   EXPECT_THAT(actors, HasSubstr("actor.max_steps_per_s=0\n"));
+  // It records the first evaluation episode, and the run says where the video is.
+  EXPECT_THAT(actors, HasSubstr("actor.video_dir=" +
+                                (tmp_.path() / "runs" / "launcher" / "videos").string() + "\n"));
+  EXPECT_THAT(actors, HasSubstr("actor.video_episodes=1\n"));
+  EXPECT_THAT(run.output,
+              HasSubstr("video of an evaluation episode: /runs/launcher/videos/step-004200.mp4"));
   const std::string env = Args("flam-env", 1);
   EXPECT_THAT(env, HasSubstr("--task\nh1-stand-v0\n--policy\nrandom\n--episodes\n10\n--seed\n3\n"));
   std::stringstream json;

@@ -4,7 +4,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 #include <thread>
@@ -14,6 +16,7 @@
 #include "common/shutdown.h"
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
+#include "render/video_writer.h"
 #include "tests/idl/child_process.h"
 #include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
@@ -69,6 +72,16 @@ class ActorTest : public ::testing::Test {
     peer_ = transport::Participant::Create(config_.transport);
   }
   void TearDown() override { common::ResetShutdownForTesting(); }
+
+  // Configures a 2-episode evaluation with one env that records videos; returns their directory.
+  std::filesystem::path EvaluateWithVideos() {
+    const auto dir = std::filesystem::temp_directory_path() / (run_ + "-videos");
+    config_.actor.envs = 1;
+    config_.actor.eval = true;
+    config_.actor.episodes = 2;
+    config_.actor.video_dir = dir.string();
+    return dir;
+  }
 
   std::vector<msg::TrajectorySegment> TakeSegments(transport::Reader<msg::TrajectorySegment>& r,
                                                    size_t n) {
@@ -410,6 +423,59 @@ TEST_F(ActorTest, EvaluationRunsItsEpisodesWithTheCurrentWeightsThenStops) {
   EXPECT_EQ(last, 2);
   EXPECT_EQ(segs.front().header().seed(), EpisodeSeed(77, 3, 0, 0, /*eval=*/true));
   EXPECT_NE(EpisodeSeed(77, 3, 0, 0, true), EpisodeSeed(77, 3, 0, 0, false));
+}
+
+// The video of an evaluation: one frame per state of env 0's first episode (the reset state and
+// 500 steps), named after the learner's env steps; the other episode is not recorded.
+TEST_F(ActorTest, EvaluationWritesAVideoOfItsFirstEpisode) {
+  transport::Writer<msg::PolicyWeights> weights(peer_);
+  auto w = CartpoleWeights(4, false);
+  w.learner_env_steps(1234);
+  ASSERT_TRUE(weights.Write(w));
+  const auto dir = EvaluateWithVideos();
+  config_.actor.video_width = 160;
+  config_.actor.video_height = 120;
+  ActorStats stats;
+  {
+    Actor actor(config_, transport::Participant::Create(config_.transport), registry_);
+    stats = actor.Run();
+  }
+  EXPECT_EQ(stats.episodes, 2);
+  const auto video = dir / "step-001234.mp4";
+  ASSERT_TRUE(std::filesystem::exists(video));
+  const render::VideoInfo info = render::ProbeVideo(video);
+  EXPECT_EQ(info.frames, kEpisodeSteps + 1);
+  EXPECT_EQ(info.width, 160);
+  EXPECT_EQ(info.height, 120);
+  // Played at the control rate.
+  EXPECT_NEAR(info.fps, 1.0 / sim::MakeEnv(kTask)->spec().control_dt, 1e-6);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+// Rendering is an extra: without libEGL the evaluation runs every episode and reports as before.
+TEST_F(ActorTest, AnEvaluationWhoseVideoCannotBeRenderedStillEvaluates) {
+  transport::Writer<msg::PolicyWeights> weights(peer_);
+  auto w = CartpoleWeights(4, false);
+  ASSERT_TRUE(weights.Write(w));
+  const auto dir = EvaluateWithVideos();
+  setenv("FLAM_EGL_LIBRARY", "/nonexistent/libEGL.so.1", 1);
+  ActorStats stats;
+  {
+    Actor actor(config_, transport::Participant::Create(config_.transport), registry_);
+    stats = actor.Run();
+  }
+  unsetenv("FLAM_EGL_LIBRARY");
+  EXPECT_EQ(stats.episodes, 2);
+  EXPECT_EQ(stats.env_steps, 2 * kEpisodeSteps);
+  EXPECT_FALSE(std::filesystem::exists(dir / "step-000000.mp4"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(ActorTest, AVideoDirectoryOutsideAnEvaluationIsRefused) {
+  config_.actor.video_dir = "/tmp/videos";
+  EXPECT_THROW(Actor(config_, transport::Participant::Create(config_.transport), registry_),
+               std::invalid_argument);
 }
 
 TEST(WeightsFitTest, NamesTheMismatchedDims) {

@@ -454,6 +454,36 @@ TEST(AgentTest, CorruptTruncatedOrForeignCheckpointsAreClearErrorsAndChangeNothi
   std::filesystem::remove(good);
 }
 
+// What flam-render acts with: the acting weights of a checkpoint, the same export the learner
+// would publish, read from the file or from its checkpoint directory.
+TEST(AgentTest, APolicyReadFromACheckpointIsTheAgentsExport) {
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("flam_policy_ckpt_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  Agent a(TinyConfig(), {kObs, kAct, 100}, 5);
+  a.SaveCheckpoint(dir / "agent.pt");
+  const ExportedPolicy expected = a.ExportPolicy();
+  for (const auto& path : {dir / "agent.pt", dir}) {
+    const ExportedPolicy got = PolicyFromCheckpoint(path);
+    EXPECT_EQ(got.model_spec, expected.model_spec);
+    EXPECT_EQ(got.tensor_numel, expected.tensor_numel);
+    EXPECT_EQ(got.data, expected.data);
+  }
+  // It acts: the export makes an ActingPolicy of the checkpoint's dims.
+  ActingPolicy policy(PolicyFromCheckpoint(dir), 1);
+  EXPECT_EQ(policy.obs_dim(), kObs);
+  EXPECT_EQ(policy.action_dim(), kAct);
+  { std::ofstream(dir / "agent.pt", std::ios::trunc) << "not a checkpoint"; }
+  try {
+    PolicyFromCheckpoint(dir);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr((dir / "agent.pt").string()));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RuntimeTest, DefaultThreadsAreAllUsableCoresAndBlasDoesNotOversubscribe) {
   const RuntimeInfo info = ConfigureRuntime(0, 0);
   EXPECT_EQ(info.torch_threads, info.cores);

@@ -1,0 +1,15 @@
+flam_test(render_tests
+  SOURCES gl_context_test.cc image_test.cc scene_renderer_test.cc video_writer_test.cc
+  DEPS flam_render flam_sim
+  LABELS unit
+  TIMEOUT 600)
+
+# flam-render as a user runs it (the binary, flam-env for a recorded file, a learner checkpoint).
+if(TARGET flam-render AND TARGET flam_process_test_support)
+  flam_test(flam_render_tests
+    SOURCES flam_render_test.cc
+    DEPS flam_render flam_sim flam_learner flam_process_test_support
+    LABELS unit
+    TIMEOUT 600)
+  add_dependencies(flam_render_tests flam-render flam-env)
+endif()

@@ -1,0 +1,154 @@
+#include "render/scene_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "actors/sim/registry.h"
+#include "render/gl_context.h"
+
+namespace flam::render {
+namespace {
+
+class SceneRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = new GlContext(); }
+  static void TearDownTestSuite() {
+    delete context_;
+    context_ = nullptr;
+  }
+
+  // Steps `env` from Reset(seed) for `steps` steps of a fixed action pattern (no RNG of its own).
+  static void Play(sim::Env& env, uint64_t seed, int steps) {
+    env.Reset(seed);
+    std::vector<float> action(env.spec().action_dim);
+    for (int t = 0; t < steps; ++t) {
+      for (size_t i = 0; i < action.size(); ++i) action[i] = 0.3f * ((t + i) % 3 == 0 ? 1 : -1);
+      if (env.Step(action).terminated) break;
+    }
+  }
+
+  static GlContext* context_;
+};
+GlContext* SceneRendererTest::context_ = nullptr;
+
+TEST_F(SceneRendererTest, TheKeyframeRendersAPictureNotABlankFrame) {
+  auto env = sim::MakeEnv("h1-walk-v0");
+  env->Reset(1);
+  SceneRenderer renderer(env->model(), {});
+  Image frame;
+  const std::vector<OverlayLine> overlay = {{"step", "0"}, {"reward", "0.00"}};
+  renderer.Render(env->data(), overlay, {}, frame);
+  if (const char* dir = std::getenv("FLAM_TEST_IMAGES"))
+    WritePng(frame, std::string(dir) + "/keyframe.png");
+  ASSERT_EQ(frame.width, 640);
+  ASSERT_EQ(frame.height, 480);
+  // A blank or single-colour frame has variance 0; the floor's checker, the sky and the robot give
+  // far more (about 1,400 at this view).
+  EXPECT_GT(PixelVariance(frame), 200.0);
+}
+
+// The robot's bodies fill the middle of the frame, at the start and after it has moved: the camera
+// follows the pelvis.
+TEST_F(SceneRendererTest, TheTrackingCameraKeepsTheRobotInTheCentre) {
+  auto env = sim::MakeEnv("h1-walk-v0");
+  RenderSettings settings;
+  settings.width = 320;
+  settings.height = 240;
+  settings.segmentation = true;
+  SceneRenderer renderer(env->model(), settings);
+  Image frame;
+  auto robot_share_of_centre = [&]() {
+    int robot = 0, total = 0;
+    for (int y = 100; y < 140; ++y) {
+      for (int x = 150; x < 170; ++x, ++total) robot += renderer.BodyAt(frame, x, y) > 0;
+    }
+    return double(robot) / total;
+  };
+  env->Reset(1);
+  renderer.Render(env->data(), {}, {}, frame);
+  EXPECT_GT(robot_share_of_centre(), 0.8);
+
+  // The same robot moved 6 m along x and 4 m along y: still in the centre.
+  std::vector<double> qpos(env->qpos().begin(), env->qpos().end());
+  qpos[0] += 6.0;
+  qpos[1] += 4.0;
+  std::vector<double> qvel(env->model().nv, 0.0);
+  env->SetStateAndEvaluate(qpos, qvel);
+  renderer.Render(env->data(), {}, {}, frame);
+  EXPECT_GT(robot_share_of_centre(), 0.8);
+
+  // A fixed camera looking at the origin no longer sees it there.
+  RenderSettings fixed = settings;
+  fixed.camera.track_body = "";
+  fixed.camera.lookat = {0, 0, 1};
+  SceneRenderer fixed_renderer(env->model(), fixed);
+  fixed_renderer.Render(env->data(), {}, {}, frame);
+  int robot = 0;
+  for (int y = 100; y < 140; ++y) {
+    for (int x = 150; x < 170; ++x) robot += fixed_renderer.BodyAt(frame, x, y) > 0;
+  }
+  EXPECT_EQ(robot, 0);
+}
+
+TEST_F(SceneRendererTest, DifferentStepsGiveDifferentFramesAndASeedRendersBitIdenticallyTwice) {
+  RenderSettings settings;
+  settings.width = 160;
+  settings.height = 120;
+  auto render_after = [&](int steps) {
+    auto env = sim::MakeEnv("h1-walk-v0");
+    Play(*env, 7, steps);
+    SceneRenderer renderer(env->model(), settings);
+    Image frame;
+    renderer.Render(env->data(), std::vector<OverlayLine>{{"step", std::to_string(steps)}}, {},
+                    frame);
+    return frame;
+  };
+  const Image a = render_after(20), b = render_after(20), c = render_after(40);
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_NE(a.rgb, c.rgb);
+}
+
+TEST_F(SceneRendererTest, MarkersAreDrawnWhereTheyAre) {
+  auto env = sim::MakeEnv("h1-walk-v0");
+  env->Reset(1);
+  RenderSettings settings;
+  settings.width = 160;
+  settings.height = 120;
+  SceneRenderer renderer(env->model(), settings);
+  Image plain, marked;
+  renderer.Render(env->data(), {}, {}, plain);
+  // A large red sphere between the camera and the robot covers the middle of the frame.
+  const std::vector<Marker> markers = {
+      {Marker::Kind::kSphere,
+       {env->data().xpos[3], env->data().xpos[4] - 1.5, env->data().xpos[5]},
+       {},
+       0.4,
+       {1, 0, 0, 1}}};
+  renderer.Render(env->data(), {}, markers, marked);
+  const uint8_t* p = marked.Pixel(80, 60);
+  EXPECT_GT(p[0], 120);
+  EXPECT_LT(p[1], 60);
+  EXPECT_NE(plain.rgb, marked.rgb);
+}
+
+TEST_F(SceneRendererTest, AnOddSizeOrAnUnknownTrackedBodyIsRefusedWithTheReason) {
+  auto env = sim::MakeEnv("h1-walk-v0");
+  RenderSettings odd;
+  odd.width = 641;
+  EXPECT_THROW(SceneRenderer(env->model(), odd), RenderError);
+  RenderSettings unknown;
+  unknown.camera.track_body = "no_such_body";
+  try {
+    SceneRenderer renderer(env->model(), unknown);
+    FAIL();
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_body"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace flam::render

@@ -34,8 +34,8 @@ endif()
 # neither).
 if(TARGET flam_sim)
   flam_library(flam_learner_sim
-    SOURCES apps/sim_env_adapter.cc apps/episode_labeler.cc
-    DEPS flam_learner flam_sim flam_reward
+    SOURCES apps/sim_env_adapter.cc apps/episode_labeler.cc apps/eval_video.cc
+    DEPS flam_learner flam_sim flam_reward flam_render_episode
   )
   flam_executable(flam-train-local
     SOURCES apps/train_local_main.cc

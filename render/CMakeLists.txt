@@ -1,16 +1,27 @@
-# flam_render: off-screen MuJoCo rendering (headless EGL), overlays and markers, PNG contact sheets
-# and H.264 MP4 files (FFmpeg's libraries). Used by flam-render, evaluation videos and the reward
-# view (docs/render.md). libEGL is opened at run time, so only rendering needs it there.
+# flam_video: images, 2-D drawing, PNG contact sheets and H.264 MP4 files (FFmpeg's libraries),
+# without MuJoCo or OpenGL: the reward view (reward_service/) draws with it alone.
+flam_library(flam_video
+  SOURCES
+    canvas.cc
+    image.cc
+    video_writer.cc
+  DEPS
+    flam_common
+  PRIVATE_DEPS
+    PkgConfig::FLAM_LIBAV PNG::PNG spdlog::spdlog fmt::fmt
+)
+
+# flam_render: off-screen MuJoCo rendering (headless EGL), overlays, markers and segmentation. Used
+# by flam-render and the evaluation videos (docs/render.md). libEGL is opened at run time, so only
+# rendering needs it there.
 flam_library(flam_render
   SOURCES
     gl_context.cc
-    image.cc
     scene_renderer.cc
-    video_writer.cc
   DEPS
-    flam_sim flam_mujoco
+    flam_video flam_sim flam_mujoco
   PRIVATE_DEPS
-    PkgConfig::FLAM_LIBAV PNG::PNG spdlog::spdlog fmt::fmt ${CMAKE_DL_LIBS}
+    fmt::fmt ${CMAKE_DL_LIBS}
 )
 target_include_directories(flam_render PRIVATE ${FLAM_EGL_INCLUDE_DIR})
 

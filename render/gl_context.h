@@ -7,16 +7,11 @@
 #pragma once
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 
-namespace flam::render {
+#include "render/render_error.h"
 
-// Rendering is unavailable or failed: the message names the Debian package or the setting to fix.
-class RenderError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace flam::render {
 
 class GlContext {
  public:

@@ -53,6 +53,14 @@ void WritePng(const Image& image, const std::filesystem::path& path) {
   if (std::fflush(file.get()) != 0) fail("the disk refused the data");
 }
 
+std::vector<size_t> EvenlySpaced(int count, size_t n) {
+  std::vector<size_t> out;
+  const size_t k = std::min<size_t>(static_cast<size_t>(std::max(count, 1)), n);
+  out.reserve(k);
+  for (size_t i = 0; i < k; ++i) out.push_back(k == 1 ? 0 : i * (n - 1) / (k - 1));
+  return out;
+}
+
 Image ContactSheet(std::span<const Image> frames, int columns, int tile_width) {
   if (frames.empty()) throw std::invalid_argument("a contact sheet needs at least one frame");
   const int w = frames[0].width, h = frames[0].height;

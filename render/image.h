@@ -26,6 +26,10 @@ double PixelVariance(const Image& image);
 // Writes an 8-bit RGB PNG. Throws std::runtime_error naming the file when it cannot be written.
 void WritePng(const Image& image, const std::filesystem::path& path);
 
+// `count` indices of [0, n) evenly spaced, the first and the last included (fewer when n is
+// smaller): which frames of an episode a contact sheet shows.
+std::vector<size_t> EvenlySpaced(int count, size_t n);
+
 // Tiles `frames` (all of one size) into a grid of `columns`, each scaled down (box filter) to
 // `tile_width` pixels wide keeping its aspect, with a 2-pixel white gutter. Throws
 // std::invalid_argument for no frames or frames of different sizes.

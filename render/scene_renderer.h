@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "render/render_error.h"
 
 namespace flam::render {
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "render/gl_context.h"
+#include "render/render_error.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/image.h"
+#include "render/render_error.h"
 
 namespace flam::render {
 

@@ -25,6 +25,8 @@ class SimEnvAdapter : public Env {
   }
   void WritePose(std::span<float> pose) const override;
 
+  const sim::Env& env() const { return *env_; }
+
  private:
   std::unique_ptr<sim::Env> env_;
 };

@@ -12,6 +12,7 @@
 #include "common/log.h"
 #include "common/metrics.h"
 #include "learner/apps/episode_labeler.h"
+#include "learner/apps/eval_video.h"
 #include "learner/apps/sim_env_adapter.h"
 #include "learner/tdmpc2/runtime.h"
 #include "learner/train/trainer.h"
@@ -21,10 +22,12 @@ namespace {
 struct Config {
   flam::learner::TrainLocalConfig train;
   flam::learner::FlamRewardSettings flam;
+  flam::learner::EvalVideoSettings video;
   template <class V>
   void Visit(V& v) {
     train.Visit(v);
     flam.Visit(v);
+    video.Visit(v);
   }
 };
 
@@ -73,6 +76,11 @@ int main(int argc, char** argv) {
     options.assets_dir = assets;
     learner::SimEnvAdapter env(sim::MakeEnv(cfg.task, options));
     learner::Trainer trainer(cfg, env);
+    std::unique_ptr<learner::EvalVideo> video;
+    if (full.video.video_every > 0) {
+      video = std::make_unique<learner::EvalVideo>(env.env(), trainer.work_dir(), full.video);
+      trainer.set_eval_observer(video.get());
+    }
     std::unique_ptr<learner::FlamEpisodeLabeler> labeler;
     if (full.flam.lambda == 0 && full.flam.stab_metrics && env.pose_dim() <= 0) {
       // Measuring R_S needs a robot; plain TD-MPC2 on another task (the cart-pole anchor) runs on.

@@ -193,6 +193,8 @@ EvalRecord Trainer::Evaluate() {
         common::DeriveSeed(cfg_.seed, {kStreamEvalEpisode, static_cast<uint64_t>(eval_round_),
                                        static_cast<uint64_t>(i)}),
         obs);
+    const bool watched =
+        i == 0 && eval_observer_ != nullptr && eval_observer_->BeginEpisode(eval_round_, step_);
     double ret = 0;
     int t = 0;
     for (bool done = false; !done;) {
@@ -200,8 +202,10 @@ EvalRecord Trainer::Evaluate() {
       const StepResult r = env_.Step(action, obs);
       ret += r.reward;
       ++t;
+      if (watched) eval_observer_->Frame(t, r.reward, ret);
       done = r.terminated || r.truncated || t >= env_.max_episode_steps();
     }
+    if (watched) eval_observer_->EndEpisode();
     rec.mean_return += ret / cfg_.eval_episodes;
     rec.mean_length += static_cast<double>(t) / cfg_.eval_episodes;
   }

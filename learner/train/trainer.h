@@ -68,6 +68,19 @@ class EpisodeLabeler {
                        std::span<const float> task_reward, std::span<float> reward) = 0;
 };
 
+// Watches evaluation episodes as they are played (flam-train-local's evaluation videos,
+// learner/apps/eval_video.h). The env's state is current at every call.
+class EvalObserver {
+ public:
+  virtual ~EvalObserver() = default;
+  // Before the first episode of evaluation round `round` (from 0) at env step `step`, right after
+  // its Reset: true to watch that episode.
+  virtual bool BeginEpisode(int64_t round, int64_t step) = 0;
+  // After each step t (from 1): the task reward of the step and the return so far.
+  virtual void Frame(int t, double reward, double episode_return) = 0;
+  virtual void EndEpisode() = 0;
+};
+
 struct EvalRecord {
   int64_t step = 0;
   double mean_return = 0;
@@ -101,6 +114,10 @@ class Trainer {
   // Trains on the labeller's rewards instead of the task's (the env must have a pose); the CSV
   // keeps the task return in `return` and adds the R_S sum. Optional; must outlive the trainer.
   void set_labeler(EpisodeLabeler* labeler);
+
+  // Shows the first episode of every evaluation round to `observer` (optional; must outlive the
+  // trainer).
+  void set_eval_observer(EvalObserver* observer) { eval_observer_ = observer; }
 
   // Restores the checkpoint (and buffer) in work_dir. Throws std::runtime_error if there is none
   // or it does not fit.
@@ -144,6 +161,7 @@ class Trainer {
   std::vector<float> ep_pose_;          // with a labeller: (t + 1) pose rows
   std::vector<float> ep_train_reward_;  // with a labeller: the rewards trained on
   EpisodeLabeler* labeler_ = nullptr;
+  EvalObserver* eval_observer_ = nullptr;
   double ep_return_ = 0;
   bool terminated_ = false;
   double last_return_ = 0;

@@ -87,13 +87,8 @@ EpisodeVideoResult RenderEpisodeVideo(const mjModel& model, const EpisodeStates&
   if (!job.mp4.empty()) video.emplace(job.mp4, job.render.width, job.render.height, job.video);
 
   const size_t rows = states.rows();
-  const int sheet_count =
-      job.sheet.empty() ? 0
-                        : static_cast<int>(std::min<size_t>(std::max(job.sheet_frames, 1), rows));
-  std::vector<size_t> sheet_rows;
-  for (int k = 0; k < sheet_count; ++k) {
-    sheet_rows.push_back(sheet_count == 1 ? 0 : k * (rows - 1) / (sheet_count - 1));
-  }
+  const std::vector<size_t> sheet_rows =
+      job.sheet.empty() ? std::vector<size_t>{} : EvenlySpaced(job.sheet_frames, rows);
   std::vector<Image> sheet_frames;
   EpisodeVideoResult result;
   std::vector<OverlayLine> overlay;

@@ -1,7 +1,8 @@
 // flam-reward: the stabilizing-reward service (DDS), or offline scoring of one file.
 //   flam-reward --run R [--shard i/M] [--workers N] [--config FILE] [--set reward.k=v]
 //       label flam/segments -> flam/labelled (config: the `reward` section of the run file)
-//   flam-reward --score clip.bvh|segment.csv [--out PREFIX]    per-frame R_S as CSV + PNG
+//   flam-reward --score clip.bvh|segment.csv [--out PREFIX] [--render]   per-frame R_S as CSV +
+//       PNG; --render adds the reward view (PREFIX_view.mp4, PREFIX_view.png)
 #include <iostream>
 
 #include "common/cli.h"
@@ -9,6 +10,9 @@
 #include "common/log.h"
 #include "common/run_config.h"
 #include "reward_service/reward/score_file.h"
+#if FLAM_REWARD_WITH_VIEW
+#include "reward_service/reward/reward_view.h"
+#endif
 #include "reward_service/reward/segment_labeler.h"
 #include "reward_service/service/reward_config.h"
 #if FLAM_REWARD_WITH_DDS
@@ -31,6 +35,11 @@ int main(int argc, char** argv) {
   std::string score, out, prior_file, torchscript, shard;
   int workers = 0;
   app.add_option("--score", score, "score this .bvh/.amc clip or .csv segment file and exit");
+  bool render = false;
+  app.add_flag(
+      "--render", render,
+      "with --score: also write PREFIX_view.mp4 and PREFIX_view.png, the mapped pose beside "
+      "the prior's reconstruction with every joint coloured by Eq. 4 (docs/render.md)");
   app.add_option("--out", out,
                  "output prefix for --score (default: the input without extension + _scores)");
   app.add_option(
@@ -62,6 +71,11 @@ int main(int argc, char** argv) {
       flam::reward::SetTorchThreads(1);
       auto prior = flam::reward::MotionPrior::Load(config.reward.prior);
       flam::reward::SegmentLabeler labeler(*prior, config.reward.equations);
+      labeler.set_keep_views(render);
+#if !FLAM_REWARD_WITH_VIEW
+      if (render)
+        throw std::runtime_error("this build has no video library: --render is not available");
+#endif
       const std::filesystem::path input(score);
       // Never the input's own name: a segment file is itself a .csv.
       const std::filesystem::path prefix =
@@ -72,6 +86,13 @@ int main(int argc, char** argv) {
           "{}: {} transitions, R_S > 0 on {:.1f}% of them (prior {}, {} distance); wrote {} and {}",
           score, result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
           config.reward.equations.distance, result.csv.string(), result.png.string());
+#if FLAM_REWARD_WITH_VIEW
+      if (render) {
+        const auto view = flam::reward::WriteRewardView(
+            result, flam::reward::ComparedJoints(config.reward.equations), prefix);
+        spdlog::info("wrote the reward view {} and {}", view.mp4.string(), view.png.string());
+      }
+#endif
       return 0;
     }
 #if FLAM_REWARD_WITH_DDS

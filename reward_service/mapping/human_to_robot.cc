@@ -35,6 +35,16 @@ enum Slot : int {
   kRElbow,
 };
 
+}  // namespace
+
+const std::array<int, kNumBodyAngles> kBodyAngleJoint = {
+    kLeftHip,       kLeftHip,       kLeftHip,       kLeftKnee,     kLeftAnkle,
+    kRightHip,      kRightHip,      kRightHip,      kRightKnee,    kRightAnkle,
+    kSpine1,        kLeftShoulder,  kLeftShoulder,  kLeftShoulder, kLeftElbow,
+    kRightShoulder, kRightShoulder, kRightShoulder, kRightElbow};
+
+namespace {
+
 constexpr std::array<std::pair<int, int>, 9> kSidePairs = {
     {{0, 5}, {1, 6}, {2, 7}, {3, 8}, {4, 9}, {11, 15}, {12, 16}, {13, 17}, {14, 18}}};
 

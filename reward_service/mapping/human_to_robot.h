@@ -16,6 +16,10 @@ namespace flam::reward {
 inline constexpr int kNumBodyAngles = 19;
 using BodyAngles = std::array<float, kNumBodyAngles>;
 
+// The human joint whose rotation each body-angle slot is read from (the hip for its three angles,
+// the knee, the ankle, the spine for the torso, the shoulder for its three, the elbow).
+extern const std::array<int, kNumBodyAngles> kBodyAngleJoint;
+
 // Which of two equivalent Euler solutions a ball joint takes: the one nearest `hint` (the same
 // layout as the output) when given, else the one inside (or nearest) the joint ranges.
 // `global`: world rotations of the 22 human joints, any common frame. With `official_quirks` the

@@ -17,17 +17,14 @@ ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem:
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   ScoreOutput out;
   std::string what;
-  struct Row {
-    uint64_t episode;
-    size_t step;
-  };
-  std::vector<Row> rows;
   EpisodeLabels labels;
   auto collect = [&](uint64_t episode) {
     for (size_t t = 0; t < labels.stab_reward.size(); ++t) {
       out.scores.push_back({labels.similar_joints[t], labels.f_s[t], labels.stab_reward[t]});
-      rows.push_back({episode, t + 1});
+      out.episode.push_back(episode);
+      out.step.push_back(t + 1);
     }
+    out.views.insert(out.views.end(), labels.views.begin(), labels.views.end());
   };
   const TaskRewardParams params;  // R_S only: Eq. 7's bonus is not written
   if (ext == ".csv") {
@@ -67,8 +64,8 @@ ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem:
   for (size_t f = 0; f < out.scores.size(); ++f) {
     const auto& s = out.scores[f];
     const double t = static_cast<double>(f + 1) / kControlRateHz;  // across episodes, for the plot
-    csv.Row({static_cast<double>(rows[f].episode), static_cast<double>(rows[f].step),
-             static_cast<double>(rows[f].step) / kControlRateHz,
+    csv.Row({static_cast<double>(out.episode[f]), static_cast<double>(out.step[f]),
+             static_cast<double>(out.step[f]) / kControlRateHz,
              static_cast<double>(s.similar_joints), s.f_s, s.r_s});
     fs.x.push_back(t);
     fs.y.push_back(s.f_s);

@@ -17,6 +17,9 @@ namespace flam::reward {
 struct ScoreOutput {
   std::filesystem::path csv, png;
   std::vector<FrameScore> scores;  // one per transition, episodes in file order
+  std::vector<uint64_t> episode;   // per transition: its episode id
+  std::vector<size_t> step;        // per transition: the step of the state it reached
+  std::vector<FrameView> views;    // per transition, when the labeler keeps views
   double rewarded_fraction = 0;    // transitions with R_S > 0
 };
 

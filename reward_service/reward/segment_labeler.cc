@@ -32,9 +32,11 @@ SegmentLabeler::SegmentLabeler(MotionPrior& prior, const RewardConfig& config, i
 
 void SegmentLabeler::RunJobs(const std::vector<std::vector<BodyState>>& states,
                              const std::vector<Job>& jobs, const std::vector<uint64_t>& seeds,
-                             std::vector<std::vector<FrameScore>>& per_row) {
+                             std::vector<std::vector<FrameScore>>& per_row,
+                             std::vector<std::vector<FrameView>>* views_per_row) {
   std::vector<std::vector<BodyState>> windows;
   std::vector<std::vector<FrameScore>> scores;
+  std::vector<std::vector<FrameView>> views;
   for (size_t at = 0; at < jobs.size(); at += static_cast<size_t>(max_batch_)) {
     const size_t n = std::min(jobs.size() - at, static_cast<size_t>(max_batch_));
     windows.resize(n);
@@ -43,12 +45,16 @@ void SegmentLabeler::RunJobs(const std::vector<std::vector<BodyState>>& states,
       const auto& s = states[job.owner];
       windows[i].assign(s.begin() + job.span.start, s.begin() + job.span.start + job.span.length);
     }
-    scorer_.Score(windows, std::span<const uint64_t>(&seeds[at], n), scores);
+    scorer_.Score(windows, std::span<const uint64_t>(&seeds[at], n), scores,
+                  views_per_row != nullptr ? &views : nullptr);
     for (size_t i = 0; i < n; ++i) {
       const Job& job = jobs[at + i];
       for (int f = job.span.first_scored; f < job.span.start + job.span.length; ++f) {
-        per_row[job.owner][static_cast<size_t>(f)] =
-            scores[i][static_cast<size_t>(f - job.span.start)];
+        const auto in_window = static_cast<size_t>(f - job.span.start);
+        per_row[job.owner][static_cast<size_t>(f)] = scores[i][in_window];
+        if (views_per_row != nullptr) {
+          (*views_per_row)[job.owner][static_cast<size_t>(f)] = views[i][in_window];
+        }
       }
     }
   }
@@ -59,6 +65,7 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
   const int window = prior_.frames();
   std::vector<std::vector<BodyState>> states(requests.size());
   std::vector<std::vector<FrameScore>> per_row(requests.size());
+  std::vector<std::vector<FrameView>> views_per_row(keep_views_ ? requests.size() : 0);
   std::vector<Job> jobs;
   std::vector<uint64_t> seeds;
   for (size_t i = 0; i < requests.size(); ++i) {
@@ -72,6 +79,7 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
     states[i] = r.pose.empty() ? std::vector<BodyState>(r.states.begin(), r.states.end())
                                : MapRows(mapping_, r.pose);
     per_row[i].resize(rows);
+    if (keep_views_) views_per_row[i].resize(rows);
     // Rows 1..n need scores; a short segment is one window over rows 0..n.
     const int begin = r.n_steps + 1 <= window ? 0 : 1;
     int k = 0;
@@ -80,7 +88,7 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
       seeds.push_back(common::DeriveSeed(r.seed, {static_cast<uint64_t>(k++)}));
     }
   }
-  RunJobs(states, jobs, seeds, per_row);
+  RunJobs(states, jobs, seeds, per_row, keep_views_ ? &views_per_row : nullptr);
   out.resize(requests.size());
   for (size_t i = 0; i < requests.size(); ++i) {
     const auto& r = requests[i];
@@ -90,6 +98,11 @@ void SegmentLabeler::Label(std::span<const SegmentRequest> requests,
     o.reward.resize(n);
     o.similar_joints.resize(n);
     o.f_s.resize(n);
+    if (keep_views_) {
+      o.views.assign(views_per_row[i].begin() + 1, views_per_row[i].end());
+    } else {
+      o.views.clear();
+    }
     for (size_t t = 0; t < n; ++t) {
       const FrameScore& s = per_row[i][t + 1];  // the state transition t reached
       o.stab_reward[t] = s.r_s;
@@ -132,7 +145,9 @@ void LabelEpisode(SegmentLabeler& labeler, std::span<const float> poses,
   out.reward.clear();
   out.f_s.clear();
   out.similar_joints.clear();
+  out.views.clear();
   for (const auto& l : labels) {
+    out.views.insert(out.views.end(), l.views.begin(), l.views.end());
     out.stab_reward.insert(out.stab_reward.end(), l.stab_reward.begin(), l.stab_reward.end());
     out.reward.insert(out.reward.end(), l.reward.begin(), l.reward.end());
     out.f_s.insert(out.f_s.end(), l.f_s.begin(), l.f_s.end());

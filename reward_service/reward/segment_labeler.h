@@ -38,12 +38,14 @@ struct SegmentLabels {
   std::vector<float> stab_reward;  // n_steps: R_S (Eq. 5)
   std::vector<float> reward;       // n_steps: R (Eq. 7)
   std::vector<uint8_t> similar_joints;
-  std::vector<float> f_s;  // n_steps: F_S (Eq. 3)
+  std::vector<float> f_s;        // n_steps: F_S (Eq. 3)
+  std::vector<FrameView> views;  // n_steps, with SegmentLabeler::set_keep_views only
 };
 
 struct EpisodeLabels {
   std::vector<float> stab_reward, reward, f_s;  // one per transition (steps)
   std::vector<uint8_t> similar_joints;
+  std::vector<FrameView> views;  // with SegmentLabeler::set_keep_views only
 };
 
 class SegmentLabeler;
@@ -70,6 +72,8 @@ class SegmentLabeler {
   const Skeleton& skeleton() const { return prior_.skeleton(); }
   MotionPrior& prior() { return prior_; }
   const RewardConfig& config() const { return scorer_.config(); }
+  // Also return what every reward was computed from (SegmentLabels::views; the reward view).
+  void set_keep_views(bool keep) { keep_views_ = keep; }
 
  private:
   struct Job {
@@ -77,12 +81,14 @@ class SegmentLabeler {
     WindowSpan span;  // rows of the request's states
   };
   void RunJobs(const std::vector<std::vector<BodyState>>& states, const std::vector<Job>& jobs,
-               const std::vector<uint64_t>& seeds, std::vector<std::vector<FrameScore>>& per_row);
+               const std::vector<uint64_t>& seeds, std::vector<std::vector<FrameScore>>& per_row,
+               std::vector<std::vector<FrameView>>* views_per_row);
 
   MotionPrior& prior_;
   WindowScorer scorer_;
   RobotToHuman mapping_;
   int max_batch_;
+  bool keep_views_ = false;
 };
 
 }  // namespace flam::reward

@@ -66,12 +66,15 @@ double JointDistanceSq(const RewardConfig& c, const JointPoses& a, const JointPo
 }
 
 FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses& mapped,
-                      const JointPoses& reconstructed) {
+                      const JointPoses& reconstructed, JointMarks* marks) {
   FrameScore s;
+  if (marks != nullptr) marks->fill(-1);
   double per_joint = c.joint_reward;
   if (distance == Distance::kWorldPose) {
     for (int j : kWorldPoseJointList) {
-      if (Gamma(c, JointDistanceSq(c, mapped, reconstructed, j)) > 0) ++s.similar_joints;  // Eq. 4
+      const bool similar = Gamma(c, JointDistanceSq(c, mapped, reconstructed, j)) > 0;  // Eq. 4
+      if (similar) ++s.similar_joints;
+      if (marks != nullptr) (*marks)[static_cast<size_t>(j)] = similar ? 1 : 0;
     }
     per_joint *= static_cast<double>(kNumBodyAngles) / kWorldPoseJoints;
   } else {
@@ -84,7 +87,12 @@ FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses
     }
     for (int i = 0; i < kNumBodyAngles; ++i) {
       const double d = q[static_cast<size_t>(i)] - q_hat[static_cast<size_t>(i)];
-      if (d * d < c.joint_threshold) ++s.similar_joints;  // Eq. 4, the official strict test
+      const bool similar = d * d < c.joint_threshold;  // Eq. 4, the official strict test
+      if (similar) ++s.similar_joints;
+      if (marks != nullptr) {
+        int8_t& m = (*marks)[static_cast<size_t>(kBodyAngleJoint[static_cast<size_t>(i)])];
+        m = (m != 0 && similar) ? 1 : 0;  // -1 (first angle of the joint) or 1 stay 1 if similar
+      }
     }
   }
   // Eq. 3 as count * r_j (every Gamma is r_j or 0): 15 * 0.1 is exactly 1.5 = t_s, where a running

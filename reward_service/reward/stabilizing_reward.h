@@ -20,6 +20,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -138,9 +139,13 @@ struct FrameScore {
   float r_s = 0;           // Eq. 5
 };
 
+// Per human joint, what Eq. 4 found: 1 similar, 0 not similar, -1 not compared (world_pose
+// compares 12 joints; joint_angles marks a joint similar when every body angle read from it is).
+using JointMarks = std::array<int8_t, kNumJoints>;
+
 // Eqs. 3-5 for one frame: the mapped pose against its reconstruction, both decoded from the
-// prior's representation (canonical frame).
+// prior's representation (canonical frame). `marks`, when given, receives the per-joint result.
 FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses& mapped,
-                      const JointPoses& reconstructed);
+                      const JointPoses& reconstructed, JointMarks* marks = nullptr);
 
 }  // namespace flam::reward

@@ -5,8 +5,8 @@
 namespace flam::reward {
 
 void WindowScorer::Score(const std::vector<std::vector<BodyState>>& windows,
-                         std::span<const uint64_t> seeds,
-                         std::vector<std::vector<FrameScore>>& out) {
+                         std::span<const uint64_t> seeds, std::vector<std::vector<FrameScore>>& out,
+                         std::vector<std::vector<FrameView>>* views) {
   const int frames = prior_.frames();
   const size_t b = windows.size();
   if (seeds.size() != b) throw std::invalid_argument("WindowScorer: one seed per window");
@@ -29,14 +29,23 @@ void WindowScorer::Score(const std::vector<std::vector<BodyState>>& windows,
   }
   prior_.Reconstruct(cond_, seeds, recon_);
   out.resize(b);
+  if (views != nullptr) views->resize(b);
   JointPoses mapped, recon;
   for (size_t i = 0; i < b; ++i) {
     out[i].resize(windows[i].size());
+    if (views != nullptr) (*views)[i].resize(windows[i].size());
     for (size_t f = 0; f < windows[i].size(); ++f) {
       const size_t at = i * per + f * kFeatureDim;
       DecodeFrame(std::span<const float>(&cond_[at], kFeatureDim), mapped);
       DecodeFrame(std::span<const float>(&recon_[at], kFeatureDim), recon);
-      out[i][f] = ScoreFrame(config_, distance_, mapped, recon);
+      if (views == nullptr) {
+        out[i][f] = ScoreFrame(config_, distance_, mapped, recon);
+        continue;
+      }
+      FrameView& v = (*views)[i][f];
+      out[i][f] = ScoreFrame(config_, distance_, mapped, recon, &v.marks);
+      v.mapped = mapped.position;
+      v.reconstructed = recon.position;
     }
   }
 }

@@ -3,6 +3,7 @@
 // by repeating their last frame (a held pose); padded frames get no score.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -11,6 +12,15 @@
 
 namespace flam::reward {
 
+// What the prior made of one frame, for pictures (the reward view): joint positions of the mapped
+// pose and of its reconstruction in the window's canonical frame (x, y relative to the pelvis of
+// the frame, z height above the floor; m), and Eq. 4's verdict per joint.
+struct FrameView {
+  std::array<Vec3, kNumJoints> mapped{};
+  std::array<Vec3, kNumJoints> reconstructed{};
+  JointMarks marks{};
+};
+
 class WindowScorer {
  public:
   // Throws common::ConfigError for an inconsistent config (ParseDistance).
@@ -18,9 +28,10 @@ class WindowScorer {
       : prior_(prior), config_(std::move(config)), distance_(ParseDistance(config_)) {}
 
   // windows[i]: 1..frames states (the mapped motion); seeds[i]: its noise seed.
-  // out[i][f]: the score of windows[i][f].
+  // out[i][f]: the score of windows[i][f]; views (when given) [i][f] what it was computed from.
   void Score(const std::vector<std::vector<BodyState>>& windows, std::span<const uint64_t> seeds,
-             std::vector<std::vector<FrameScore>>& out);
+             std::vector<std::vector<FrameScore>>& out,
+             std::vector<std::vector<FrameView>>* views = nullptr);
 
   const RewardConfig& config() const { return config_; }
   MotionPrior& prior() { return prior_; }

@@ -30,7 +30,7 @@ endif()
 # The adapter flam-train-local uses to train on the simulation library's tasks.
 if(TARGET flam_learner_sim)
   flam_test(learner_app_tests
-    SOURCES apps/sim_env_adapter_test.cc apps/episode_labeler_test.cc
+    SOURCES apps/sim_env_adapter_test.cc apps/episode_labeler_test.cc apps/eval_video_test.cc
     DEPS flam_learner_sim
     LABELS unit)
 endif()

@@ -1,6 +1,7 @@
 flam_test(render_tests
-  SOURCES gl_context_test.cc image_test.cc scene_renderer_test.cc video_writer_test.cc
-  DEPS flam_render flam_sim
+  SOURCES canvas_test.cc gl_context_test.cc image_test.cc scene_renderer_test.cc
+          video_writer_test.cc
+  DEPS flam_render flam_video flam_sim
   LABELS unit
   TIMEOUT 600)
 

@@ -53,6 +53,12 @@ TEST(ImageTest, ContactSheetRefusesFramesOfDifferentSizes) {
   EXPECT_THROW(ContactSheet({}, 2, 10), std::invalid_argument);
 }
 
+TEST(ImageTest, EvenlySpacedIndicesIncludeBothEndsAndNeverRepeat) {
+  EXPECT_EQ(EvenlySpaced(4, 10), (std::vector<size_t>{0, 3, 6, 9}));
+  EXPECT_EQ(EvenlySpaced(1, 10), (std::vector<size_t>{0}));
+  EXPECT_EQ(EvenlySpaced(12, 3), (std::vector<size_t>{0, 1, 2}));
+}
+
 TEST(ImageTest, WritesAPngThatReadsBackPixelForPixel) {
   Image img(6, 4);
   for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<uint8_t>(i * 7);

@@ -15,11 +15,8 @@ namespace {
 
 class SceneRendererTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { context_ = new GlContext(); }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
+  // One context for the whole binary, on the thread gtest runs every test on.
+  void SetUp() override { static const GlContext context; }
 
   // Steps `env` from Reset(seed) for `steps` steps of a fixed action pattern (no RNG of its own).
   static void Play(sim::Env& env, uint64_t seed, int steps) {
@@ -30,10 +27,7 @@ class SceneRendererTest : public ::testing::Test {
       if (env.Step(action).terminated) break;
     }
   }
-
-  static GlContext* context_;
 };
-GlContext* SceneRendererTest::context_ = nullptr;
 
 TEST_F(SceneRendererTest, TheKeyframeRendersAPictureNotABlankFrame) {
   auto env = sim::MakeEnv("h1-walk-v0");

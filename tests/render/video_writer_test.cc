@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/gl_context.h"
+#include "render/render_error.h"
 
 namespace flam::render {
 namespace {

@@ -17,6 +17,12 @@ flam_test(reward_service_tests
 )
 target_compile_definitions(reward_service_tests PRIVATE FLAM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The reward view (flam-reward --score --render): drawing and writing, no prior needed.
+if(TARGET flam_reward_view)
+  flam_test(reward_view_tests SOURCES reward_view_test.cc DEPS flam_reward_view flam_video
+            LABELS reward)
+endif()
+
 # The DDS labelling service, on loopback in the test's own domain and partition.
 if(TARGET flam_reward_service)
   flam_test(reward_service_dds_tests

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <string>
 
 #include "tiny_prior.h"
 
@@ -127,6 +129,50 @@ TEST(SegmentLabeler, AStandingH1ScoresMoreThanAFallingOne) {
             << ")\n";
   EXPECT_GT(stand, fall);
   EXPECT_GT(stand / 145, 2 * fall_lying / 65);
+}
+
+// The reward view shows what each reward was computed from: with views kept, the joints marked
+// similar are exactly the ones counted, on both distances, and the rewards are those without views.
+TEST(SegmentLabeler, KeptViewsMarkExactlyTheJointsThatWereCounted) {
+  SetTorchThreads(1);
+  auto prior = MotionPrior::Load({});
+  const auto falling = Falling(146);
+  const std::vector<float> rt(145, 0.0f);
+  const std::vector<SegmentRequest> req = {Request(falling, rt, 3)};
+  for (const char* distance : {"world_pose", "joint_angles"}) {
+    RewardConfig config;
+    config.distance = distance;
+    SegmentLabeler plain(*prior, config), viewing(*prior, config);
+    viewing.set_keep_views(true);
+    std::vector<SegmentLabels> without, with;
+    plain.Label(req, without);
+    viewing.Label(req, with);
+    EXPECT_TRUE(without[0].views.empty());
+    ASSERT_EQ(with[0].views.size(), 145u);
+    EXPECT_EQ(with[0].stab_reward, without[0].stab_reward);
+    int similar_somewhere = 0, dissimilar_somewhere = 0;
+    for (size_t t = 0; t < 145; ++t) {
+      const JointMarks& marks = with[0].views[t].marks;
+      const int marked = static_cast<int>(std::count(marks.begin(), marks.end(), 1));
+      const int compared = static_cast<int>(
+          std::count_if(marks.begin(), marks.end(), [](int8_t m) { return m >= 0; }));
+      if (std::string(distance) == "world_pose") {
+        EXPECT_EQ(marked, with[0].similar_joints[t]) << "step " << t;
+        EXPECT_EQ(compared, kWorldPoseJoints);
+      } else {
+        // 19 angles read from 11 joints: a joint is similar when all of its angles are.
+        EXPECT_EQ(compared, 11);
+        EXPECT_LE(marked, with[0].similar_joints[t]);
+      }
+      similar_somewhere += marked > 0;
+      dissimilar_somewhere += marked < compared;
+      // The mapped pelvis is the origin of its frame's x, y and stands above the floor.
+      EXPECT_NEAR(with[0].views[t].mapped[kPelvis].x, 0, 1e-5);
+      EXPECT_GT(with[0].views[t].mapped[kPelvis].z, 0.05);
+    }
+    EXPECT_GT(similar_somewhere, 0) << distance;
+    EXPECT_GT(dissimilar_somewhere, 0) << distance;
+  }
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ files() {
   if git rev-parse --git-dir >/dev/null 2>&1; then
     git ls-files -- '*.cc' '*.h'
   else
-    find common idl actors learner reward_service deploy tests bench -name '*.cc' -o -name '*.h'
+    find common idl actors render learner reward_service deploy tests bench -name '*.cc' -o -name '*.h'
   fi
 }
 case "$mode" in

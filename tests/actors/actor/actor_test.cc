@@ -75,7 +75,7 @@ class ActorTest : public ::testing::Test {
 
   // Configures a 2-episode evaluation with one env that records videos; returns their directory.
   std::filesystem::path EvaluateWithVideos() {
-    const auto dir = std::filesystem::temp_directory_path() / (run_ + "-videos");
+    auto dir = std::filesystem::temp_directory_path() / (run_ + "-videos");
     config_.actor.envs = 1;
     config_.actor.eval = true;
     config_.actor.episodes = 2;

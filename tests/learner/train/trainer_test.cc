@@ -190,6 +190,43 @@ TEST(TrainerTest, ARunEndsWithAnEvaluationOfItsFinalWeights) {
   std::filesystem::remove_all(aligned);
 }
 
+// What an evaluation video sees: the first episode of each round, every step of it in order.
+class CountingObserver : public EvalObserver {
+ public:
+  bool BeginEpisode(int64_t round, int64_t step) override {
+    begun.emplace_back(round, step);
+    return round != 1;  // the second round declines
+  }
+  void Frame(int t, double reward, double episode_return) override {
+    EXPECT_EQ(t, ++last_t);
+    sum += reward;
+    EXPECT_DOUBLE_EQ(episode_return, sum);
+  }
+  void EndEpisode() override {
+    lengths.push_back(last_t);
+    last_t = 0;
+    sum = 0;
+  }
+  std::vector<std::pair<int64_t, int64_t>> begun;
+  std::vector<int> lengths;
+  int last_t = 0;
+  double sum = 0;
+};
+
+TEST(TrainerTest, AnEvalObserverSeesTheFirstEpisodeOfEveryRoundThatItAccepts) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto dir = TempDir("flam_trainer_eval_observer");
+  PointMass env;  // 20-step episodes
+  Trainer trainer(TinyConfig(dir, 79), env);
+  CountingObserver observer;
+  trainer.set_eval_observer(&observer);
+  trainer.Run();
+  using Begun = std::vector<std::pair<int64_t, int64_t>>;
+  EXPECT_EQ(observer.begun, (Begun{{0, 0}, {1, 60}, {2, 80}}));
+  EXPECT_EQ(observer.lengths, (std::vector<int>{20, 20}));  // rounds 0 and 2, whole episodes
+  std::filesystem::remove_all(dir);
+}
+
 // Asks for shutdown (as SIGINT does) at a given step.
 class StopAt : public PointMass {
  public:

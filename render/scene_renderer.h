@@ -25,7 +25,7 @@ struct CameraSettings {
   std::string track_body = "pelvis";      // followed body; "" or absent: a fixed look-at point
   std::array<double, 3> lookat{0, 0, 1};  // the point looked at without a tracked body (m)
   double distance = 3.5;                  // m from the look-at point
-  double azimuth = 90;                    // deg; 90 looks along +y, at the robot's left side
+  double azimuth = 135;                   // deg; 135: a three-quarter view of the robot's front
   double elevation = -15;                 // deg; negative looks down
 };
 

@@ -112,6 +112,7 @@ TEST_F(SceneRendererTest, MarkersAreDrawnWhereTheyAre) {
   RenderSettings settings;
   settings.width = 160;
   settings.height = 120;
+  settings.camera.azimuth = 90;  // looking along +y: the marker below sits between camera and robot
   SceneRenderer renderer(env->model(), settings);
   Image plain, marked;
   renderer.Render(env->data(), {}, {}, plain);

@@ -9,6 +9,35 @@
 
 namespace flam::render {
 
+namespace {
+
+// The model body of scene geom `segment` (mjRND_IDCOLOR's segid), or -1.
+int SegmentBody(const mjvScene& scene, const mjModel& model, int segment) {
+  for (int i = 0; segment >= 0 && i < scene.ngeom; ++i) {
+    const mjvGeom& g = scene.geoms[i];
+    if (g.segid != segment) continue;
+    if (g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= model.ngeom) return -1;
+    return model.geom_bodyid[g.objid];
+  }
+  return -1;
+}
+
+// Segmentation shows what a viewer sees, so geoms one sees through (alpha below 1: glass walls,
+// the door's frame panels) are left out of the scene before it is drawn.
+void DropSeeThroughGeoms(mjvScene& scene) {
+  int kept = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    if (scene.geoms[i].rgba[3] >= 0.99f) scene.geoms[kept++] = scene.geoms[i];
+  }
+  scene.ngeom = kept;
+}
+
+// The segid a pixel of a segmentation frame shows: mjRND_IDCOLOR paints a scene geom in the colour
+// segid + 1 as a 24-bit number, red lowest.
+int PixelSegment(const uint8_t* p) { return (p[0] | (p[1] << 8) | (p[2] << 16)) - 1; }
+
+}  // namespace
+
 struct SceneRenderer::Impl {
   mjModel* model = nullptr;  // the renderer's own copy
   mjvScene scene;
@@ -46,7 +75,9 @@ SceneRenderer::SceneRenderer(const mjModel& model, const RenderSettings& setting
   mjv_makeScene(r.model, &r.scene, kMaxGeoms);
   sim::InstallMujocoHandlers();  // mjr_makeContext's errors (no GL, too old a GL) would exit()
   try {
-    mjr_makeContext(r.model, &r.context, mjFONTSCALE_150);
+    // Overlay text about 1/30 of the frame's height: MuJoCo's font scales 50, 100 or 150.
+    const int font = h <= 240 ? mjFONTSCALE_50 : (h < 480 ? mjFONTSCALE_100 : mjFONTSCALE_150);
+    mjr_makeContext(r.model, &r.context, font);
   } catch (const sim::MujocoError& e) {
     throw RenderError(std::string("MuJoCo could not use the OpenGL context (is a GlContext current "
                                   "on this thread?): ") +
@@ -90,6 +121,7 @@ void SceneRenderer::Render(const mjData& data, std::span<const OverlayLine> over
   // mjv_updateScene reads the state only; its signature predates const correctness.
   mjv_updateScene(r.model, const_cast<mjData*>(&data), &r.option, nullptr, &r.camera, mjCAT_ALL,
                   &r.scene);
+  if (settings_.segmentation) DropSeeThroughGeoms(r.scene);
   for (const Marker& m : markers) {
     if (r.scene.ngeom >= r.scene.maxgeom) break;
     mjvGeom* g = &r.scene.geoms[r.scene.ngeom++];
@@ -123,19 +155,54 @@ void SceneRenderer::Render(const mjData& data, std::span<const OverlayLine> over
   }
 }
 
+double SceneRenderer::ChooseView(const mjData& data) {
+  Impl& r = *impl_;
+  const CameraSettings& c = settings_.camera;
+  r.camera.azimuth = c.azimuth;
+  if (r.tracked_body < 0 || !c.avoid_occlusion) return r.camera.azimuth;
+  const int w = settings_.width, h = settings_.height;
+  const bool segmenting = r.scene.flags[mjRND_SEGMENT] != 0;
+  r.scene.flags[mjRND_SEGMENT] = 1;
+  r.scene.flags[mjRND_IDCOLOR] = 1;
+  // Robot bodies: the tracked body and its descendants (parents precede children in MuJoCo).
+  std::vector<char> robot(static_cast<size_t>(r.model->nbody), 0);
+  for (int b = 0; b < r.model->nbody; ++b) {
+    robot[static_cast<size_t>(b)] =
+        b == r.tracked_body || (b > 0 && robot[static_cast<size_t>(r.model->body_parentid[b])]);
+  }
+  for (int i = 0; i < 3; ++i) r.camera.lookat[i] = data.subtree_com[3 * r.tracked_body + i];
+  const mjrRect viewport = {0, 0, w, h};
+  double chosen = c.azimuth;
+  for (int k = 0; k < 8; ++k) {
+    r.camera.azimuth = c.azimuth + 45.0 * k;
+    mjv_updateScene(r.model, const_cast<mjData*>(&data), &r.option, nullptr, &r.camera, mjCAT_ALL,
+                    &r.scene);
+    DropSeeThroughGeoms(r.scene);
+    mjr_render(viewport, &r.scene, &r.context);
+    mjr_readPixels(r.bottom_up.data(), nullptr, viewport, &r.context);
+    int hits = 0, total = 0;
+    for (int y = h * 7 / 16; y < h * 9 / 16; ++y) {
+      for (int x = w * 7 / 16; x < w * 9 / 16; ++x, ++total) {
+        const int body =
+            SegmentBody(r.scene, *r.model, PixelSegment(&r.bottom_up[(size_t(y) * w + x) * 3]));
+        hits += body >= 0 && robot[static_cast<size_t>(body)];
+      }
+    }
+    if (total > 0 && hits >= 0.3 * total) {
+      chosen = r.camera.azimuth;
+      break;
+    }
+  }
+  r.camera.azimuth = chosen;
+  r.scene.flags[mjRND_SEGMENT] = segmenting;
+  r.scene.flags[mjRND_IDCOLOR] = segmenting;
+  return chosen;
+}
+
 int SceneRenderer::BodyAt(const Image& frame, int x, int y) const {
   if (!settings_.segmentation || x < 0 || y < 0 || x >= frame.width || y >= frame.height) return -1;
   const uint8_t* p = frame.Pixel(x, y);
-  // mjRND_IDCOLOR paints a scene geom in the colour segid + 1 as a 24-bit number, red lowest.
-  const int segment = (p[0] | (p[1] << 8) | (p[2] << 16)) - 1;
-  const mjvScene& scene = impl_->scene;
-  for (int i = 0; segment >= 0 && i < scene.ngeom; ++i) {
-    const mjvGeom& g = scene.geoms[i];
-    if (g.segid != segment) continue;
-    if (g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= impl_->model->ngeom) return -1;
-    return impl_->model->geom_bodyid[g.objid];
-  }
-  return -1;
+  return SegmentBody(impl_->scene, *impl_->model, PixelSegment(p));
 }
 
 }  // namespace flam::render

@@ -25,8 +25,11 @@ struct CameraSettings {
   std::string track_body = "pelvis";      // followed body; "" or absent: a fixed look-at point
   std::array<double, 3> lookat{0, 0, 1};  // the point looked at without a tracked body (m)
   double distance = 3.5;                  // m from the look-at point
-  double azimuth = 135;                   // deg; 135: a three-quarter view of the robot's front
+  double azimuth = 90;                    // deg; 90: the robot's left side (every task's object
+                                          // sits beside it, not between robot and camera)
   double elevation = -15;                 // deg; negative looks down
+  // With a tracked body: ChooseView may turn the camera when scenery hides the robot.
+  bool avoid_occlusion = true;
 };
 
 struct RenderSettings {
@@ -34,7 +37,8 @@ struct RenderSettings {
   int height = 480;
   CameraSettings camera;
   // Colour every geom by its id instead of its material (MuJoCo's segmentation rendering), so that
-  // BodyAt can say which body a pixel shows. For tests and masks; no overlay is drawn then.
+  // BodyAt can say which body a pixel shows; geoms one sees through (alpha < 1) are left out. For
+  // tests and masks; no overlay is drawn then.
   bool segmentation = false;
 };
 
@@ -69,6 +73,14 @@ class SceneRenderer {
   // With `segmentation`: the model body that pixel (x, y) of the last frame shows, or -1 for the
   // background and for markers.
   int BodyAt(const Image& frame, int x, int y) const;
+
+  // Picks the camera azimuth for an episode from its first state: the configured one when the
+  // tracked body's subtree (the robot) fills at least 30% of the frame's central square from it,
+  // else the first of azimuth + 45, + 90, ... deg that does (the high bar's frame stands
+  // between the side view and the robot; see-through geoms do not count), else the
+  // configured one. Returns the azimuth used from now on. Without a tracked body or with
+  // avoid_occlusion off it keeps the configured azimuth.
+  double ChooseView(const mjData& data);
 
   const RenderSettings& settings() const { return settings_; }
 

@@ -37,6 +37,7 @@ struct VideoWriter::Impl {
   std::filesystem::path partial;  // written here, renamed to the path when complete
   bool header_written = false;
   bool closed = false;
+  bool renamed = false;  // the finished file is under its final name
 
   ~Impl() {
     sws_freeContext(sws);
@@ -47,6 +48,9 @@ struct VideoWriter::Impl {
       if (format->pb != nullptr) avio_closep(&format->pb);
       avformat_free_context(format);
     }
+    // A writer that failed to open, failed to finish or was abandoned leaves no partial file.
+    std::error_code ec;
+    if (!renamed && !partial.empty()) std::filesystem::remove(partial, ec);
   }
 
   // Sends `f` (nullptr: flush) and writes every packet the encoder hands back.
@@ -168,6 +172,15 @@ void VideoWriter::Close() {
   std::error_code ec;
   std::filesystem::rename(v.partial, path_, ec);
   if (ec) throw RenderError(path_.string() + ": cannot rename the finished file: " + ec.message());
+  v.renamed = true;
+}
+
+void VideoWriter::Abandon() {
+  Impl& v = *impl_;
+  v.closed = true;
+  if (v.format != nullptr && v.format->pb != nullptr) avio_closep(&v.format->pb);
+  std::error_code ec;
+  std::filesystem::remove(v.partial, ec);
 }
 
 VideoInfo ProbeVideo(const std::filesystem::path& path) {

@@ -36,6 +36,10 @@ class VideoWriter {
   // leaves a truncated file under the final name); throws RenderError on failure. Idempotent.
   void Close();
 
+  // Gives the file up: nothing is written under the final name and the partial file is removed.
+  // For a recording that failed half-way. Idempotent; Close afterwards does nothing.
+  void Abandon();
+
   int frames_written() const { return frames_; }
   const std::filesystem::path& path() const { return path_; }
 

@@ -38,10 +38,8 @@ void EpisodeRecorder::Disable(const std::string& why) {
   spdlog::warn("evaluation videos are off for the rest of this run: {}", why);
   enabled_ = false;
   if (video_) {
-    const std::filesystem::path partial = video_->path().string() + ".part";
-    video_.reset();  // its destructor logs a failure to finish
-    std::error_code ec;
-    std::filesystem::remove(partial, ec);
+    video_->Abandon();  // no truncated video under the final name
+    video_.reset();
   }
   renderer_.reset();
 }
@@ -64,6 +62,7 @@ bool EpisodeRecorder::Begin(const mjModel& model, const std::filesystem::path& m
     return false;
   }
   header_ = std::move(header);
+  view_chosen_ = false;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return true;
 }
@@ -72,6 +71,10 @@ void EpisodeRecorder::Frame(const mjData& data, int step, double reward, double 
   if (!video_) return;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (!view_chosen_) {
+      renderer_->ChooseView(data);
+      view_chosen_ = true;
+    }
     renderer_->Render(data, FrameCaption(header_, step, reward, episode_return), {}, frame_);
     video_->Write(frame_);
   } catch (const std::exception& e) {

@@ -63,6 +63,7 @@ class EpisodeRecorder {
   std::vector<OverlayLine> header_;
   Image frame_;
   bool enabled_ = true;
+  bool view_chosen_ = false;  // ChooseView ran on this episode's first frame
   double seconds_ = 0;
 };
 

@@ -98,6 +98,7 @@ EpisodeVideoResult RenderEpisodeVideo(const mjModel& model, const EpisodeStates&
     auto t0 = std::chrono::steady_clock::now();
     std::copy_n(&states.qpos[r * states.nq], states.nq, data->qpos);
     mj_forward(&model, data.get());
+    if (r == 0) renderer.ChooseView(*data);
     std::optional<double> r_s;
     std::optional<std::pair<int, int>> similar;
     double rt = std::nan("");

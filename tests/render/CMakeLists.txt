@@ -1,9 +1,10 @@
 flam_test(render_tests
   SOURCES canvas_test.cc gl_context_test.cc image_test.cc scene_renderer_test.cc
-          video_writer_test.cc
+          video_writer_test.cc ../actors/test_support.cc
   DEPS flam_render flam_video flam_sim
   LABELS unit
   TIMEOUT 600)
+target_compile_definitions(render_tests PRIVATE FLAM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # flam-render as a user runs it (the binary, flam-env for a recorded file, a learner checkpoint).
 if(TARGET flam-render AND TARGET flam_process_test_support)

@@ -9,6 +9,7 @@
 
 #include "actors/sim/registry.h"
 #include "render/gl_context.h"
+#include "tests/actors/test_support.h"
 
 namespace flam::render {
 namespace {
@@ -130,6 +131,21 @@ TEST_F(SceneRendererTest, MarkersAreDrawnWhereTheyAre) {
   EXPECT_NE(plain.rgb, marked.rgb);
 }
 
+TEST_F(SceneRendererTest, ChooseViewTurnsTheCameraOnlyWhenTheRobotIsHidden) {
+  RenderSettings settings;
+  settings.width = 96;
+  settings.height = 72;
+  auto walk = sim::MakeEnv("h1-walk-v0");
+  walk->Reset(1);
+  EXPECT_EQ(SceneRenderer(walk->model(), settings).ChooseView(walk->data()), 90.0);
+  // The high bar's frame stands between the hanging robot and the side view: turned by 45 deg.
+  auto bar = sim::MakeEnv("h1strong-highbar_hard-v0");
+  bar->Reset(1);
+  EXPECT_EQ(SceneRenderer(bar->model(), settings).ChooseView(bar->data()), 135.0);
+  settings.camera.avoid_occlusion = false;
+  EXPECT_EQ(SceneRenderer(bar->model(), settings).ChooseView(bar->data()), 90.0);
+}
+
 TEST_F(SceneRendererTest, AnOddSizeOrAnUnknownTrackedBodyIsRefusedWithTheReason) {
   auto env = sim::MakeEnv("h1-walk-v0");
   RenderSettings odd;
@@ -144,6 +160,67 @@ TEST_F(SceneRendererTest, AnOddSizeOrAnUnknownTrackedBodyIsRefusedWithTheReason)
     EXPECT_NE(std::string(e.what()).find("no_such_body"), std::string::npos);
   }
 }
+
+// Every task's scene, built-in and (with ../shared) Humanoid-Bench's own files, renders a picture
+// with the robot in the middle of it, once ChooseView has found a view that scenery does not block
+// (from the default azimuth it does in highbar_hard).
+class EverySceneTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { static const GlContext context; }
+
+  static void ExpectRobotInPicture(const sim::Env& env) {
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 72;
+    const bool robot = env.spec().has_robot_pose();
+    if (!robot) settings.camera.track_body = "";
+    Image frame;
+    SceneRenderer renderer(env.model(), settings);
+    renderer.ChooseView(env.data());
+    renderer.Render(env.data(), {}, {}, frame);
+    EXPECT_GT(PixelVariance(frame), 100.0) << env.spec().id;
+    if (!robot) return;
+    settings.segmentation = true;
+    SceneRenderer segmenting(env.model(), settings);
+    segmenting.ChooseView(env.data());
+    segmenting.Render(env.data(), {}, {}, frame);
+    // The centre pixel shows one of the robot's bodies (descendants of the pelvis).
+    const int body = segmenting.BodyAt(frame, 48, 36);
+    const int pelvis = mj_name2id(&env.model(), mjOBJ_BODY, "pelvis");
+    ASSERT_GE(pelvis, 0);
+    int b = body;
+    while (b > 0 && b != pelvis) b = env.model().body_parentid[b];
+    EXPECT_EQ(b, pelvis) << env.spec().id << ": the centre shows body " << body;
+  }
+};
+
+TEST_P(EverySceneTest, TheBuiltInSceneRenders) {
+  auto env = sim::MakeEnv(GetParam());
+  env->Reset(1);
+  ExpectRobotInPicture(*env);
+}
+
+// Humanoid-Bench's mesh models take seconds each to compile: one locomotion scene per robot and the
+// manipulation scenes with large objects.
+class MeshSceneTest : public EverySceneTest {};
+
+TEST_P(MeshSceneTest, HumanoidBenchsOwnSceneRenders) {
+  const auto assets = sim::testing::HumanoidBenchAssets();
+  if (!assets) GTEST_SKIP() << sim::testing::NoAssetsMessage();
+  sim::EnvOptions options;
+  options.assets_dir = *assets;
+  auto env = sim::MakeEnv(GetParam(), options);
+  env->Reset(1);
+  ExpectRobotInPicture(*env);
+}
+
+INSTANTIATE_TEST_SUITE_P(MeshScenes, MeshSceneTest,
+                         ::testing::Values("h1-walk-v0", "h1hand-door-v0", "h1hand-cabinet-v0",
+                                           "h1hand-truck-v0", "h1strong-highbar_hard-v0"),
+                         sim::testing::IdParamName);
+
+INSTANTIATE_TEST_SUITE_P(Tasks, EverySceneTest, ::testing::ValuesIn(sim::EnvIds()),
+                         sim::testing::IdParamName);
 
 }  // namespace
 }  // namespace flam::render

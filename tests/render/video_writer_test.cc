@@ -56,6 +56,18 @@ TEST(VideoWriterTest, AnUnfinishedVideoIsNotLeftUnderItsName) {
   std::filesystem::remove(path);
 }
 
+TEST(VideoWriterTest, AnAbandonedVideoLeavesNoFileAtAll) {
+  const auto path = TempPath("abandoned.mp4");
+  {
+    VideoWriter writer(path, 32, 32);
+    writer.Write(Gradient(32, 32, 0));
+    writer.Abandon();
+    writer.Close();  // does nothing now
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".part"));
+}
+
 TEST(VideoWriterTest, AMissingEncoderNamesTheDebianPackage) {
   try {
     VideoWriter writer(TempPath("x.mp4"), 32, 32, VideoSettings{.codec = "no-such-encoder"});

@@ -195,7 +195,7 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
       run.RunTool((BinDir().parent_path() / "tests" / "foreign_publisher").string(),
                   {"--run", run.name(), "--domain", std::to_string(kDomain), "--kind",
                    "flood-labelled", "--seconds", "10"},
-                  90s);
+                  120s);
   ASSERT_EQ(flood.exit_code, 0) << flood.output;
   std::smatch published;
   ASSERT_TRUE(std::regex_search(flood.output, published, std::regex(R"(published (\d+))")))

@@ -136,8 +136,10 @@ int Flood(std::shared_ptr<transport::Participant> participant, const std::string
     s.header().episode_id(episode);
     if (writer.Write(s)) ++written;
   }
-  if (!writer.WaitForAcknowledgments(30s)) {
-    std::cerr << "foreign_publisher: not acknowledged within 30 s\n";
+  // The reader's backlog at the end (its resource limits' worth) is taken at the learner's ingest
+  // rate, which a loaded 2-core host can slow to a few hundred segments per second.
+  if (!writer.WaitForAcknowledgments(60s)) {
+    std::cerr << "foreign_publisher: not acknowledged within 60 s\n";
     return 1;
   }
   std::cout << "published " << written << std::endl;

@@ -23,6 +23,7 @@
 #include "idl/status_names.h"
 #include "learner/tdmpc2/runtime.h"
 #include "render/episode/episode_recorder.h"
+#include "render/episode/episode_video.h"
 
 namespace flam::actor {
 namespace names = msg::status;
@@ -192,13 +193,10 @@ Actor::Impl::Impl(const ActorProcessConfig& c, std::shared_ptr<transport::Partic
     if (a.video_width % 2 != 0 || a.video_height % 2 != 0) {
       throw std::invalid_argument("actor.video_width and actor.video_height must be even");
     }
-    render::RenderSettings rs;
-    rs.width = a.video_width;
-    rs.height = a.video_height;
-    render::VideoSettings vs;
-    vs.fps = 1.0 / slots.front().env->spec().control_dt;
-    if (!slots.front().env->spec().has_robot_pose()) rs.camera.track_body = "";
-    recorder = std::make_unique<render::EpisodeRecorder>(rs, vs);
+    const sim::EnvSpec& spec = slots.front().env->spec();
+    recorder = std::make_unique<render::EpisodeRecorder>(
+        render::EpisodeRenderSettings(spec, a.video_width, a.video_height),
+        render::EpisodeVideoSettings(spec));
   }
   learner::ConfigureRuntime(a.threads, 0);
   receiver = std::make_unique<WeightsReceiver>(

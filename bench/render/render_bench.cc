@@ -58,13 +58,9 @@ nlohmann::json MeasureRendering(const RenderBenchOptions& o) {
   const mjModel& model = env->model();
   double step_s = 0;
   const render::EpisodeStates states = CollectStates(*env, o.frames, o.seed, step_s);
-  render::RenderSettings rs;
-  rs.width = o.width;
-  rs.height = o.height;
-  if (!env->spec().has_robot_pose()) rs.camera.track_body = "";
-  render::SceneRenderer renderer(model, rs);
-  render::VideoSettings vs;
-  vs.fps = 1.0 / env->spec().control_dt;
+  render::SceneRenderer renderer(model,
+                                 render::EpisodeRenderSettings(env->spec(), o.width, o.height));
+  const render::VideoSettings vs = render::EpisodeVideoSettings(env->spec());
   sim::DataPtr data = sim::MakeData(model);
   const auto mp4 = std::filesystem::temp_directory_path() /
                    ("flam-bench-render-" + std::to_string(::getpid()) + ".mp4");

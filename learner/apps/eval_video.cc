@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "render/episode/episode_recorder.h"
+#include "render/episode/episode_video.h"
 
 namespace flam::learner {
 
@@ -16,13 +17,9 @@ EvalVideo::EvalVideo(const sim::Env& env, const std::filesystem::path& work_dir,
   if (settings.video_width % 2 != 0 || settings.video_height % 2 != 0) {
     throw std::invalid_argument("video_width and video_height must be even");
   }
-  render::RenderSettings rs;
-  rs.width = settings.video_width;
-  rs.height = settings.video_height;
-  if (!env.spec().has_robot_pose()) rs.camera.track_body = "";
-  render::VideoSettings vs;
-  vs.fps = 1.0 / env.spec().control_dt;
-  recorder_ = std::make_unique<render::EpisodeRecorder>(rs, vs);
+  recorder_ = std::make_unique<render::EpisodeRecorder>(
+      render::EpisodeRenderSettings(env.spec(), settings.video_width, settings.video_height),
+      render::EpisodeVideoSettings(env.spec()));
 }
 
 EvalVideo::~EvalVideo() = default;

@@ -167,11 +167,11 @@ int main(int argc, char** argv) {
       reward = LabelStates(config, states);
     }
     flam::render::EpisodeVideoJob job;
-    job.render.width = width;
-    job.render.height = height;
-    job.render.camera = camera;
-    if (!spec.has_robot_pose()) job.render.camera.track_body = "";  // the cart-pole: a fixed view
-    job.video.fps = 1.0 / spec.control_dt;
+    job.render = flam::render::EpisodeRenderSettings(spec, width, height);
+    job.render.camera.distance = camera.distance;
+    job.render.camera.azimuth = camera.azimuth;
+    job.render.camera.elevation = camera.elevation;
+    job.video = flam::render::EpisodeVideoSettings(spec);
     job.mp4 = out;
     job.sheet = sheet_path;
     job.sheet_frames = sheet_frames;

@@ -24,6 +24,20 @@ void AppendState(const sim::Env& env, EpisodeStates& out) {
 
 }  // namespace
 
+RenderSettings EpisodeRenderSettings(const sim::EnvSpec& spec, int width, int height) {
+  RenderSettings rs;
+  rs.width = width;
+  rs.height = height;
+  if (!spec.has_robot_pose()) rs.camera.track_body = "";
+  return rs;
+}
+
+VideoSettings EpisodeVideoSettings(const sim::EnvSpec& spec) {
+  VideoSettings vs;
+  vs.fps = 1.0 / spec.control_dt;
+  return vs;
+}
+
 EpisodeStates PlayEpisode(sim::Env& env, uint64_t seed, int max_steps, const ActionSource& act) {
   EpisodeStates out;
   out.nq = env.model().nq;

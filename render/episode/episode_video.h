@@ -16,6 +16,11 @@
 
 namespace flam::render {
 
+// How an episode of a task is shown: `width` x `height` frames from the camera that tracks the
+// pelvis (a fixed view for the cart-pole, which has none), played at the task's control rate.
+RenderSettings EpisodeRenderSettings(const sim::EnvSpec& spec, int width, int height);
+VideoSettings EpisodeVideoSettings(const sim::EnvSpec& spec);
+
 // The states of one episode: row 0 the reset state, row t + 1 the state step t reached.
 struct EpisodeStates {
   int nq = 0;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <future>
 #include <thread>
 
 namespace flam::common {
@@ -13,12 +14,19 @@ TEST(ShutdownTest, SigtermWakesWaitersAndCallbacks) {
   ResetShutdownForTesting();
   InstallShutdownHandlers();
   std::atomic<int> woken{0};
-  const int id = AddShutdownCallback([&] { woken++; });
+  std::promise<void> called;
+  std::future<void> done = called.get_future();
+  const int id = AddShutdownCallback([&] {
+    if (woken++ == 0) called.set_value();
+  });
   std::thread waiter([&] { EXPECT_TRUE(WaitForShutdown(std::chrono::seconds(30))); });
   EXPECT_FALSE(ShutdownRequested());
   std::raise(SIGTERM);
   waiter.join();
   EXPECT_TRUE(ShutdownRequested());
+  // The callbacks run on the notifying thread after it has woken the waiters, so the waiter can
+  // return before they have run.
+  EXPECT_EQ(done.wait_for(std::chrono::seconds(30)), std::future_status::ready);
   EXPECT_EQ(woken.load(), 1);
   RemoveShutdownCallback(id);
   ResetShutdownForTesting();

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 #include "actors/sim/mujoco_util.h"
 #include "render/episode/episode_recorder.h"
@@ -108,6 +109,14 @@ EpisodeVideoResult RenderEpisodeVideo(const mjModel& model, const EpisodeStates&
   std::vector<OverlayLine> overlay;
   Image frame;
   double episode_return = 0;
+  // A failure half-way abandons the video: no truncated file under the final name.
+  struct AbandonOnError {
+    std::optional<VideoWriter>& video;
+    int exceptions = std::uncaught_exceptions();
+    ~AbandonOnError() {
+      if (video && std::uncaught_exceptions() > exceptions) video->Abandon();
+    }
+  } guard{video};
   for (size_t r = 0; r < rows; ++r) {
     auto t0 = std::chrono::steady_clock::now();
     std::copy_n(&states.qpos[r * states.nq], states.nq, data->qpos);

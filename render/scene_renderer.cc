@@ -47,6 +47,18 @@ struct SceneRenderer::Impl {
   std::vector<uint8_t> bottom_up;  // mjr_readPixels' row order
   int tracked_body = -1;           // the look-at point follows this body's subtree centre of mass
 
+  // The scene of `data`: the look-at point on the tracked body, MuJoCo's geoms, and (segmenting)
+  // without the see-through ones.
+  void Update(const mjData& data) {
+    if (tracked_body >= 0) {
+      for (int i = 0; i < 3; ++i) camera.lookat[i] = data.subtree_com[3 * tracked_body + i];
+    }
+    // mjv_updateScene reads the state only; its signature predates const correctness.
+    mjv_updateScene(model, const_cast<mjData*>(&data), &option, nullptr, &camera, mjCAT_ALL,
+                    &scene);
+    if (scene.flags[mjRND_SEGMENT]) DropSeeThroughGeoms(scene);
+  }
+
   Impl() {
     mjv_defaultScene(&scene);
     mjv_defaultCamera(&camera);
@@ -115,13 +127,7 @@ void SceneRenderer::Render(const mjData& data, std::span<const OverlayLine> over
                            std::span<const Marker> markers, Image& out) {
   Impl& r = *impl_;
   const int w = settings_.width, h = settings_.height;
-  if (r.tracked_body >= 0) {
-    for (int i = 0; i < 3; ++i) r.camera.lookat[i] = data.subtree_com[3 * r.tracked_body + i];
-  }
-  // mjv_updateScene reads the state only; its signature predates const correctness.
-  mjv_updateScene(r.model, const_cast<mjData*>(&data), &r.option, nullptr, &r.camera, mjCAT_ALL,
-                  &r.scene);
-  if (settings_.segmentation) DropSeeThroughGeoms(r.scene);
+  r.Update(data);
   for (const Marker& m : markers) {
     if (r.scene.ngeom >= r.scene.maxgeom) break;
     mjvGeom* g = &r.scene.geoms[r.scene.ngeom++];
@@ -170,14 +176,11 @@ double SceneRenderer::ChooseView(const mjData& data) {
     robot[static_cast<size_t>(b)] =
         b == r.tracked_body || (b > 0 && robot[static_cast<size_t>(r.model->body_parentid[b])]);
   }
-  for (int i = 0; i < 3; ++i) r.camera.lookat[i] = data.subtree_com[3 * r.tracked_body + i];
   const mjrRect viewport = {0, 0, w, h};
   double chosen = c.azimuth;
   for (int k = 0; k < 8; ++k) {
     r.camera.azimuth = c.azimuth + 45.0 * k;
-    mjv_updateScene(r.model, const_cast<mjData*>(&data), &r.option, nullptr, &r.camera, mjCAT_ALL,
-                    &r.scene);
-    DropSeeThroughGeoms(r.scene);
+    r.Update(data);
     mjr_render(viewport, &r.scene, &r.context);
     mjr_readPixels(r.bottom_up.data(), nullptr, viewport, &r.context);
     int hits = 0, total = 0;

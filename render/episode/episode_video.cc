@@ -1,7 +1,5 @@
 #include "render/episode/episode_video.h"
 
-#include <fmt/format.h>
-
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -46,10 +44,8 @@ EpisodeStates PlayEpisode(sim::Env& env, uint64_t seed, int max_steps, const Act
   std::span<const float> obs = env.Reset(seed);
   AppendState(env, out);
   std::vector<float> action(env.spec().action_dim);
-  std::vector<float> obs_copy;  // act may keep no view into the env's buffer across steps
   for (int t = 0; t < limit; ++t) {
-    obs_copy.assign(obs.begin(), obs.end());
-    act(obs_copy, t == 0, action);
+    act(obs, t == 0, action);  // the view into the env's buffer is valid until the Step below
     const sim::StepResult& r = env.Step(action);
     out.task_reward.push_back(static_cast<float>(r.reward));
     AppendState(env, out);

@@ -1,6 +1,5 @@
 # actors/: the simulation library (models, Humanoid-Bench tasks, env API), flam-env, and the tool that
-# fits the built-in H1's and H1-hand's collision primitives. The actor process (issue 6) will live
-# in actors/actor/.
+# fits the built-in H1's and H1-hand's collision primitives. The actor process is in actors/actor/.
 
 flam_library(flam_sim
   SOURCES
@@ -16,7 +15,7 @@ flam_library(flam_sim
     sim/task.cc
     sim/tolerance.cc
   DEPS
-    flam_common flam_mujoco
+    flam_common flam_mujoco flam_tasks
   PRIVATE_DEPS
     tinyxml2::tinyxml2
 )

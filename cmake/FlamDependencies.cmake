@@ -17,6 +17,17 @@ flam_require(fmt libfmt-dev)
 flam_require(CLI11 libcli11-dev)
 flam_require(nlohmann_json nlohmann-json3-dev)
 flam_require(PNG libpng-dev)
+# The metrics endpoint (common/metrics.h) serves HTTP with cpp-httplib (Debian builds it as a
+# library; its .pc file carries the feature macros the header must see).
+find_package(PkgConfig REQUIRED)
+if(FLAM_METRICS_HTTP)
+  pkg_check_modules(FLAM_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+  if(NOT FLAM_HTTPLIB_FOUND)
+    message(FATAL_ERROR "FLAM-DDS: cpp-httplib was not found. Install the Debian package "
+                        "'libcpp-httplib-dev' (or run deploy/install-deps.sh), or configure with "
+                        "-DFLAM_METRICS_HTTP=OFF to build without the metrics endpoint.")
+  endif()
+endif()
 
 if(FLAM_WITH_DDS)
   flam_require(fastcdr libfastcdr-dev)
@@ -51,7 +62,6 @@ if(FLAM_WITH_SIM)
     message(FATAL_ERROR "FLAM-DDS: EGL/egl.h was not found. Install the Debian package 'libegl-dev' "
                         "(or run deploy/install-deps.sh).")
   endif()
-  find_package(PkgConfig REQUIRED)
   pkg_check_modules(FLAM_LIBAV QUIET IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
   if(NOT FLAM_LIBAV_FOUND)
     message(FATAL_ERROR "FLAM-DDS: FFmpeg's libraries were not found. Install the Debian packages "
@@ -78,7 +88,4 @@ endif()
 
 if(FLAM_BUILD_TESTS)
   flam_require(GTest libgtest-dev)
-endif()
-if(FLAM_BUILD_BENCH)
-  flam_require(benchmark libbenchmark-dev)
 endif()

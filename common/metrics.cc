@@ -1,11 +1,10 @@
 #include "common/metrics.h"
 
 #include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/eventfd.h>
-#include <sys/socket.h>
-#include <unistd.h>
+
+#if FLAM_METRICS_HTTP
+#include <httplib.h>
+#endif
 
 #include <cmath>
 #include <cstring>
@@ -54,15 +53,6 @@ std::string FormatValue(double v) {
   os.precision(17);
   os << v;
   return os.str();
-}
-
-void WriteAll(int fd, const std::string& data) {
-  size_t off = 0;
-  while (off < data.size()) {
-    const ssize_t n = send(fd, data.data() + off, data.size() - off, MSG_NOSIGNAL);
-    if (n <= 0) return;
-    off += static_cast<size_t>(n);
-  }
 }
 
 }  // namespace
@@ -136,81 +126,60 @@ std::vector<std::pair<std::string, double>> MetricsRegistry::Snapshot() const {
   return out;
 }
 
+#if FLAM_METRICS_HTTP
+struct MetricsServer::Impl {
+  httplib::Server server;
+  std::thread thread;
+};
+
 MetricsServer::MetricsServer(const MetricsRegistry& registry, int port,
                              const std::string& bind_address)
-    : registry_(registry) {
-  listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0)
-    throw std::runtime_error("metrics: socket() failed: " + std::string(strerror(errno)));
-  const int one = 1;
-  setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
-  sockaddr_in addr = {};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<uint16_t>(port));
-  if (inet_pton(AF_INET, bind_address.c_str(), &addr.sin_addr) != 1) {
-    close(listen_fd_);
+    : registry_(registry), impl_(std::make_unique<Impl>()) {
+  in_addr parsed{};
+  if (inet_pton(AF_INET, bind_address.c_str(), &parsed) != 1) {
     throw std::runtime_error("metrics: bind address '" + bind_address + "' is not an IPv4 address");
   }
-  if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
-      listen(listen_fd_, 16) != 0) {
-    const std::string err = strerror(errno);
-    close(listen_fd_);
+  httplib::Server& s = impl_->server;
+  // One worker thread: a scrape is one small text; httplib's default pool would add a thread per
+  // core to every process.
+  s.new_task_queue = [] { return new httplib::ThreadPool(1); };
+  s.set_read_timeout(1, 0);
+  s.set_write_timeout(1, 0);
+  s.set_keep_alive_max_count(1);
+  const auto serve = [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(registry_.RenderPrometheus(), "text/plain; version=0.0.4");
+  };
+  s.Get("/metrics", serve);
+  s.Get("/", serve);
+  s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (res.status == 404) res.set_content("only GET /metrics is served\n", "text/plain");
+  });
+  port_ = port == 0 ? s.bind_to_any_port(bind_address)
+                    : (s.bind_to_port(bind_address, port) ? port : -1);
+  if (port_ < 0) {
     throw std::runtime_error("metrics: cannot listen on " + bind_address + ":" +
-                             std::to_string(port) + ": " + err);
+                             std::to_string(port) + ": " + std::strerror(errno));
   }
-  socklen_t len = sizeof(addr);
-  getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-  port_ = ntohs(addr.sin_port);
-  wake_fd_ = eventfd(0, EFD_CLOEXEC);
-  thread_ = std::thread([this] { Serve(); });
+  impl_->thread = std::thread([this] { impl_->server.listen_after_bind(); });
 }
 
 MetricsServer::~MetricsServer() {
-  const uint64_t one = 1;
-  [[maybe_unused]] ssize_t n = write(wake_fd_, &one, sizeof(one));
-  if (thread_.joinable()) thread_.join();
-  close(listen_fd_);
-  close(wake_fd_);
+  impl_->server.stop();
+  if (impl_->thread.joinable()) impl_->thread.join();
 }
 
-void MetricsServer::Serve() {
-  for (;;) {
-    pollfd fds[2] = {{listen_fd_, POLLIN, 0}, {wake_fd_, POLLIN, 0}};
-    if (poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      return;
-    }
-    if (fds[1].revents) return;
-    if (!(fds[0].revents & POLLIN)) continue;
-    const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0) continue;
-    // Read the request head (bounded: 1 s, 8 KB); only the request line matters.
-    std::string request;
-    char buf[1024];
-    while (request.find("\r\n\r\n") == std::string::npos && request.size() < 8192) {
-      pollfd p = {fd, POLLIN, 0};
-      if (poll(&p, 1, 1000) <= 0) break;
-      const ssize_t n = recv(fd, buf, sizeof(buf), 0);
-      if (n <= 0) break;
-      request.append(buf, static_cast<size_t>(n));
-    }
-    std::string status = "200 OK";
-    std::string body;
-    if (request.rfind("GET /metrics", 0) == 0 || request.rfind("GET / ", 0) == 0) {
-      body = registry_.RenderPrometheus();
-    } else {
-      status = "404 Not Found";
-      body = "only GET /metrics is served\n";
-    }
-    std::string reply = "HTTP/1.0 ";
-    reply += status;
-    reply += "\r\nContent-Type: text/plain; version=0.0.4\r\nContent-Length: ";
-    reply += std::to_string(body.size());
-    reply += "\r\nConnection: close\r\n\r\n";
-    reply += body;
-    WriteAll(fd, reply);
-    close(fd);
-  }
+#else
+struct MetricsServer::Impl {};
+
+MetricsServer::MetricsServer(const MetricsRegistry& registry, int port,
+                             const std::string& bind_address)
+    : registry_(registry) {
+  throw std::runtime_error(
+      "metrics: this build has no HTTP endpoint (configured with "
+      "-DFLAM_METRICS_HTTP=OFF); leave --metrics-port unset");
 }
+
+MetricsServer::~MetricsServer() = default;
+#endif
 
 }  // namespace flam::common

@@ -79,8 +79,8 @@ class MetricsRegistry {
 };
 
 // Serves GET /metrics (and /) with the registry's Prometheus text on `bind_address:port` from one
-// background thread. port 0 picks a free port (see port()). Throws std::runtime_error when the
-// port cannot be bound. Stops and joins in the destructor.
+// background thread (cpp-httplib). port 0 picks a free port (see port()). Throws std::runtime_error
+// when the port cannot be bound. Stops and joins in the destructor.
 class MetricsServer {
  public:
   MetricsServer(const MetricsRegistry& registry, int port,
@@ -91,12 +91,10 @@ class MetricsServer {
   int port() const { return port_; }
 
  private:
-  void Serve();
+  struct Impl;  // cpp-httplib's server and its thread (metrics.cc)
   const MetricsRegistry& registry_;
-  int listen_fd_ = -1;
-  int wake_fd_ = -1;
+  std::unique_ptr<Impl> impl_;
   int port_ = 0;
-  std::thread thread_;
 };
 
 }  // namespace flam::common

@@ -1,6 +1,8 @@
 // PNG plots: a grid of panels with line series, shaded bands (e.g. spread over seeds) and
-// horizontal reference lines (e.g. a task's success bar), drawn in software without anti-aliasing,
-// text in an embedded bitmap font, written with libpng.
+// horizontal reference lines (e.g. a task's success bar). The processes describe the figure here;
+// matplotlib draws it (common/plot_figure.py, run with python3): SavePng writes the figure as JSON
+// and hands it to the script. Without python3 or matplotlib there is no PNG, and SavePng says so
+// (PlotUnavailable); the data the figure shows are in the CSVs beside it.
 //
 // Data values that are NaN, infinite or beyond +-1e100 count as missing: they break a line or band
 // and are left out of automatic axis ranges. Every member of the element structs has an initializer
@@ -10,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,64 +83,34 @@ class Figure {
   int cols() const { return cols_; }
   const std::string& title() const { return title_; }
   void set_title(std::string title) { title_ = std::move(title); }
-  // Text is drawn at `scale` x the 6x10 px font; 0 (default) picks 1 + min(width, height) / 1000.
-  // Throws std::invalid_argument outside 0..8.
-  void set_text_scale(int scale);
-  int text_scale() const { return text_scale_; }
 
  private:
   int rows_, cols_;
   std::vector<Panel> panels_;  // row-major
   std::string title_;
-  int text_scale_ = 0;
 };
 
-// Tick positions: multiples of `step` (1, 2 or 5 times a power of ten).
-struct Ticks {
-  double step = 1;
-  std::vector<double> values;
+// Throws std::invalid_argument for an inconsistent figure (mismatched vector sizes, bad widths,
+// opacity or fixed ranges), naming the panel and element.
+void ValidateFigure(const Figure& figure);
+
+// The figure as the plotting script reads it: JSON with every element's colour resolved (the rule
+// documented on Figure), missing values as null, the legend's entries in order. Throws as
+// ValidateFigure.
+std::string FigureJson(const Figure& figure, int width, int height);
+
+// No PNG can be drawn on this host: python3 or its matplotlib is missing.
+class PlotUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
-// The multiples of the smallest 1-2-5 step that divides [lo, hi] into at most `max_intervals`
-// parts, lying within [lo, hi]. Requires finite lo < hi and max_intervals >= 1.
-Ticks NiceTicks(double lo, double hi, int max_intervals);
-
-// A compact tick label for `value` on an axis with tick spacing `step`: 1500 -> "1.5k",
-// 2000000 -> "2M", 0.25 -> "0.25", 0 -> "0"; enough decimals to tell neighbouring ticks apart.
-std::string FormatTick(double value, double step);
-
-struct AxisLayout {
-  double min = 0, max = 1;  // data values at the plot rectangle's edges
-  Ticks ticks;
-};
-
-// Where a panel's data lands in a render of the figure.
-struct PanelLayout {
-  int left = 0, top = 0, right = 0, bottom = 0;  // plot rectangle, px, edges inclusive
-  AxisLayout x, y;
-  double PixelX(double x) const;  // column (fractional) of data value x
-  double PixelY(double y) const;  // row (fractional) of data value y; larger y is higher up
-};
-
-// Throws std::invalid_argument for an image size outside 64..8192 px, one too small for the grid,
-// or an inconsistent figure (mismatched vector sizes, bad widths, opacity or fixed ranges), naming
-// the panel and element; std::out_of_range for a panel outside the grid.
-PanelLayout LayoutPanel(const Figure& figure, int width, int height, int row, int col);
-
-// An RGB image, 3 bytes per pixel, rows top to bottom.
-struct RgbImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> pixels;
-  Rgb At(int x, int y) const;  // requires 0 <= x < width, 0 <= y < height
-};
-
-// Draws `figure` into a width x height image. Throws as LayoutPanel.
-RgbImage Render(const Figure& figure, int width, int height);
-
-// Renders `figure` and writes it as an 8-bit RGB PNG at `path`, atomically: the image goes to a
-// temporary file in the same directory that is renamed over `path`, so a reader sees the old file
-// or the whole new one. Throws std::runtime_error naming the path when it cannot be written, and as
-// Render for a bad figure or size.
+// Draws `figure` (width x height px) with matplotlib and writes the PNG at `path`, atomically: the
+// image goes to a temporary file in the same directory that is renamed over `path`, so a reader
+// sees the old file or the whole new one. The interpreter is $FLAM_PYTHON, else /usr/bin/python3,
+// else python3 on the PATH. Throws PlotUnavailable (naming python3-matplotlib) when it or
+// matplotlib is missing, std::runtime_error naming the path when the script fails or the file
+// cannot be written, and std::invalid_argument for a bad figure or a size outside 64..8192 px.
 void SavePng(const Figure& figure, const std::filesystem::path& path, int width, int height);
 
 }  // namespace flam::common

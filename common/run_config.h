@@ -1,8 +1,13 @@
 // The `run` section of the shared run file: what every process of a run agrees on.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <iterator>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "common/config.h"
 #include "common/id_set.h"
@@ -12,8 +17,8 @@ namespace flam::common {
 struct RunSection {
   std::string task = "h1-stand-v0";  // the run's task id (actors/sim/registry.h)
   uint64_t seed = 1;                 // run seed: every random stream derives from it
-  // l_s: transitions per segment (DESIGN.md). Actors cut segments of this length (the last of an
-  // episode is shorter); every reader rejects a longer one (idl/transport/validation.h).
+  // l_s: transitions per segment (docs/architecture.md §2). Actors cut segments of this length (the
+  // last of an episode is shorter); every reader rejects a longer one (idl/transport/validation.h).
   int segment_steps = 145;
   // The run's one learner: PolicyWeights.learner_id and its status id. Actors apply weights only
   // from this id.
@@ -53,7 +58,23 @@ struct RunSection {
 };
 
 // The top-level sections of a run file. A process Visit()s its own and Ignore()s the others.
-inline constexpr const char* kRunFileSections[] = {"run",    "transport", "actor",
-                                                   "reward", "learner",   "launch"};
+inline constexpr std::string_view kRunFileSections[] = {"run",    "transport", "actor",
+                                                        "reward", "learner",   "launch"};
+
+// Ignore()s every run-file section not in `own` (the ones the caller Visit()s), so that a run file
+// written for every process loads in each, and an override of another process's section is
+// accepted and does nothing. Throws std::logic_error for a name that is not a section.
+template <class V>
+void IgnoreOtherSections(V& v, std::initializer_list<std::string_view> own) {
+  for (std::string_view s : own) {
+    if (std::find(std::begin(kRunFileSections), std::end(kRunFileSections), s) ==
+        std::end(kRunFileSections)) {
+      throw std::logic_error("'" + std::string(s) + "' is not a run-file section");
+    }
+  }
+  for (std::string_view s : kRunFileSections) {
+    if (std::find(own.begin(), own.end(), s) == own.end()) v.Ignore(s);
+  }
+}
 
 }  // namespace flam::common

@@ -18,10 +18,13 @@ PACKAGES=(
   # rendering (render/): headless EGL with Mesa's software renderer, FFmpeg's libraries for H.264 MP4
   libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libavcodec-dev libavformat-dev libavutil-dev
   libswscale-dev
+  # plots: learning curves and benchmark figures are drawn with matplotlib (common/plot_figure.py)
+  python3 python3-matplotlib
   # small libraries
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libtinyxml2-dev
+  libcpp-httplib-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps python3
+  libgtest-dev libgmock-dev iproute2 procps
 )
 
 missing=()

@@ -4,7 +4,7 @@
 #   <build>/idl/fastdds/  fastddsgen: the C++ message classes (flam::msg::...) and their PubSubTypes
 #   <build>/idl/cyclone/  idlc: the C structs and topic descriptors (flam_msg_...)
 # No type objects are generated (fastddsgen without -typeobject): Cyclone rejects Fast DDS 2.9's
-# TypeInformation (../shared/reference/DDS.md §1).
+# TypeInformation (docs/transport.md §8).
 
 set(FLAM_IDL ${CMAKE_CURRENT_SOURCE_DIR}/flam.idl)
 set(FLAM_IDL_FASTDDS_DIR ${PROJECT_BINARY_DIR}/idl/fastdds)

@@ -1,6 +1,6 @@
 # learner/: the TD-MPC2 library (world model, planner, replay buffer, updates, checkpoints, policy
-# export), the single-process trainer and its main. The DDS learner (issue 6) will live in
-# learner/apps/ beside flam-train-local.
+# export), the single-process trainer and its main. The DDS learner (flam-learner) is in
+# learner/service/, its main in learner/apps/ beside flam-train-local's.
 #
 # Only world_model.cc, planner.cc and agent.cc include <torch/torch.h> (about 20 s and 1.2 GB each to
 # compile); the public headers agent.h, policy.h, replay_buffer.h, config.h, runtime.h and train/*.h
@@ -33,12 +33,12 @@ endif()
 # stabilizing reward from reward_service/ (kept out of flam_learner so that the library depends on
 # neither).
 if(TARGET flam_sim)
-  flam_library(flam_learner_sim
+  flam_library(flam_learner_apps
     SOURCES apps/sim_env_adapter.cc apps/episode_labeler.cc apps/eval_video.cc
     DEPS flam_learner flam_sim flam_reward flam_render_episode
   )
   flam_executable(flam-train-local
     SOURCES apps/train_local_main.cc
-    DEPS flam_learner_sim CLI11::CLI11
+    DEPS flam_learner_apps CLI11::CLI11
   )
 endif()

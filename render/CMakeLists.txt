@@ -3,6 +3,7 @@
 flam_library(flam_video
   SOURCES
     canvas.cc
+    font.cc
     image.cc
     video_writer.cc
   DEPS

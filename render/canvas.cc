@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/font.h"
+#include "render/font.h"
 
 namespace flam::render {
 namespace {
@@ -48,10 +48,10 @@ void DrawDisc(Image& image, double cx, double cy, double radius, Rgb colour) {
 void DrawText(Image& image, int x, int y, std::string_view text, Rgb colour, int scale) {
   scale = std::max(scale, 1);
   for (size_t i = 0; i < text.size(); ++i) {
-    const auto& rows = common::Glyph(text[i]);
-    const int ox = x + static_cast<int>(i) * common::kGlyphCellWidth * scale;
-    for (int gy = 0; gy < common::kGlyphCellHeight; ++gy) {
-      for (int gx = 0; gx < common::kGlyphCellWidth - 1; ++gx) {
+    const auto& rows = Glyph(text[i]);
+    const int ox = x + static_cast<int>(i) * kGlyphCellWidth * scale;
+    for (int gy = 0; gy < kGlyphCellHeight; ++gy) {
+      for (int gx = 0; gx < kGlyphCellWidth - 1; ++gx) {
         if ((rows[static_cast<size_t>(gy)] >> (4 - gx) & 1) == 0) continue;
         FillRect(image, ox + gx * scale, y + gy * scale, scale, scale, colour);
       }
@@ -60,7 +60,7 @@ void DrawText(Image& image, int x, int y, std::string_view text, Rgb colour, int
 }
 
 int TextWidth(std::string_view text, int scale) {
-  return static_cast<int>(text.size()) * common::kGlyphCellWidth * std::max(scale, 1);
+  return static_cast<int>(text.size()) * kGlyphCellWidth * std::max(scale, 1);
 }
 
 }  // namespace flam::render

@@ -1,5 +1,5 @@
 // 2-D drawing on an Image: filled rectangles, thick lines, discs and text in the project's bitmap
-// font (common/font.h), scaled up by a whole factor. Enough for stick figures and captions drawn
+// font (render/font.h), scaled up by a whole factor. Enough for stick figures and captions drawn
 // without OpenGL (the reward view, docs/render.md). Coordinates are pixels, x right, y down;
 // whatever falls outside the image is clipped.
 #pragma once

@@ -4,6 +4,7 @@
 set(FLAM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared reference data used by some tests")
 
 add_subdirectory(common)
+add_subdirectory(tasks)
 add_subdirectory(style)
 if(FLAM_WITH_DDS)
   add_subdirectory(idl)

@@ -1,5 +1,5 @@
 # flam_actor: the actor process's library (segment builder, weights receiver, stepping loop) and
-# flam-actor, its thin main (actors/apps/flam_actor_main.cc).
+# flam-actor, its thin main (flam_actor_main.cc).
 flam_library(flam_actor
   SOURCES
     actor.cc
@@ -10,6 +10,6 @@ flam_library(flam_actor
 )
 
 flam_executable(flam-actor
-  SOURCES ../apps/flam_actor_main.cc
+  SOURCES flam_actor_main.cc
   DEPS flam_actor CLI11::CLI11
 )

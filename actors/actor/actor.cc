@@ -11,14 +11,14 @@
 #include <thread>
 #include <vector>
 
-#include "actors/actor/bounded_queue.h"
 #include "actors/actor/segment_builder.h"
 #include "actors/actor/weights_receiver.h"
 #include "actors/sim/registry.h"
+#include "common/bounded_queue.h"
 #include "common/log.h"
-#include "common/sample_stats.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
+#include "common/statistics.h"
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "learner/tdmpc2/runtime.h"
@@ -116,7 +116,7 @@ struct Actor::Impl {
   common::Gauge& weights_behind_s;
   common::Gauge& weights_stale;
 
-  BoundedQueue<msg::TrajectorySegment> queue;
+  common::BoundedQueue<msg::TrajectorySegment> queue;
   transport::Writer<msg::TrajectorySegment> writer;
   std::atomic<int64_t> flush_deadline_ns{std::numeric_limits<int64_t>::max()};
   std::unique_ptr<WeightsReceiver> receiver;

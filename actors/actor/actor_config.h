@@ -96,7 +96,7 @@ struct ActorProcessConfig {
     v.Section("run", run);
     v.Section("transport", transport);
     v.Section("actor", actor);
-    for (const char* other : {"reward", "learner", "launch"}) v.Ignore(other);
+    common::IgnoreOtherSections(v, {"run", "transport", "actor"});
   }
 };
 

@@ -1,9 +1,9 @@
 // Cuts the steps of one environment's episodes into TrajectorySegments of at most l_s transitions
-// that never span two episodes (DESIGN.md "Data flow"): a segment holds the observations and robot
-// poses o_t .. o_{t+n} (n + 1 rows, the first repeating the previous segment's last), the actions,
-// task rewards, and the header (episode id, segment index, first step, policy version, env seed,
-// task id). The last segment of an episode is shorter when the episode length is not a multiple of
-// l_s, and carries last_in_episode with terminated/truncated as the env reported them.
+// that never span two episodes (docs/architecture.md §2): a segment holds the observations and
+// robot poses o_t .. o_{t+n} (n + 1 rows, the first repeating the previous segment's last), the
+// actions, task rewards, and the header (episode id, segment index, first step, policy version, env
+// seed, task id). The last segment of an episode is shorter when the episode length is not a
+// multiple of l_s, and carries last_in_episode with terminated/truncated as the env reported them.
 //
 // A full segment is handed out when the next step arrives (or the episode ends), not at once, so
 // that an episode stopped right after a full segment (shutdown, env error) can still mark that

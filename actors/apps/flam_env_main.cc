@@ -29,10 +29,10 @@
 #include "actors/sim/registry.h"
 #include "actors/sim/scripted_motion.h"
 #include "common/log.h"
-#include "common/sample_stats.h"
 #include "common/seed.h"
 #include "common/segment_file.h"
 #include "common/shutdown.h"
+#include "common/statistics.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 
     flam-fit-collision --meshes <humanoid_bench>/assets/h1/assets --model actors/models/h1.xml --write
 
-  Actuators are position servos (HUMANOID_BENCH.md §1.4): force = kp (ctrl - q) - kv qdot, clamped to
-  forcerange, written as MuJoCo 2.2.2 <general> elements (2.2.2's <position> has no kv).
+  Actuators are position servos (docs/humanoid_bench.md §3): force = kp (ctrl - q) - kv qdot,
+  clamped to forcerange, written as MuJoCo 2.2.2 <general> elements (2.2.2's <position> has no kv).
 -->
 <mujoco model="h1">
   <compiler angle="radian" autolimits="true"/>

@@ -6,7 +6,7 @@
   The H1 part is the built-in H1 of h1.xml (same bodies, inertias, joints, servos and fitted collision
   primitives; tests/actors/models/h1hand_test.cc checks that the two agree). Added, as in
   Humanoid-Bench's robots/h1hand_pos.xml (MIT) and MuJoCo Menagerie's Shadow Hand E3M5 (Apache-2.0)
-  that it includes (HUMANOID_BENCH.md §1): a wrist-yaw joint and servo on each forearm (body
+  that it includes (docs/humanoid_bench.md §1): a wrist-yaw joint and servo on each forearm (body
   left_hand / right_hand, 0.169 m along the elbow link), and on it a Shadow hand without its
   forearm: 24 joints (WRJ2, WRJ1, 4 fingers, thumb), the J1 + J2 joints of FF, MF, RF and LF coupled
   by fixed tendons J0, and 20 position servos. Joints, ranges, damping, armature, friction loss,
@@ -19,9 +19,10 @@
         --meshes <humanoid_bench>/assets/shadow_hand_menagerie/assets
         --model actors/models/h1hand_body.xml --write
 
-  qpos order differs from actuator order (HB §1.3): qpos runs left arm, left wrist yaw, left hand,
-  right arm, right wrist yaw, right hand; actuators run the 21 arm and body servos (left wrist yaw at
-  15, right at 20), then the 20 left-hand servos, then the 20 right-hand ones.
+  qpos order differs from actuator order (docs/humanoid_bench.md §2): qpos runs left arm, left
+  wrist yaw, left hand, right arm, right wrist yaw, right hand; actuators run the 21 arm and body
+  servos (left wrist yaw at 15, right at 20), then the 20 left-hand servos, then the 20 right-hand
+  ones.
 --><mujoco model="h1hand_body">
   <compiler angle="radian" autolimits="true"/>
   <!-- MuJoCo 2.2.2 preallocates 100 contacts and 500 constraint rows and drops the rest (with a

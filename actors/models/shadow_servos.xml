@@ -1,4 +1,4 @@
-<!-- The Shadow hand's position servos (HUMANOID_BENCH.md §1.4; Menagerie's Shadow Hand E3M5 as
+<!-- The Shadow hand's position servos (docs/humanoid_bench.md §3; Menagerie's Shadow Hand E3M5 as
      Humanoid-Bench's h1hand_pos.xml includes it): force = kp (ctrl - q), clamped to +-forcerange; no
      damping term. One class per servo kind: wrist WRJ2/WRJ1, thumb THJ5..THJ1, knuckle J4, proximal
      J3, little-finger metacarpal LFJ5, and the J0 tendon (J1 + J2). Included by h1hand.xml. -->

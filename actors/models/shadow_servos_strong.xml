@@ -1,6 +1,6 @@
-<!-- The stronger hand servos of Humanoid-Bench's h1strong_pos.xml (HUMANOID_BENCH.md §1.1), used by
-     highbar_hard: kp 50 and force limit +-50 on every hand servo but WRJ2, which keeps kp 10, +-10.
-     Included by h1strong.xml; the classes are those of shadow_servos.xml. -->
+<!-- The stronger hand servos of Humanoid-Bench's h1strong_pos.xml (docs/humanoid_bench.md §3),
+     used by highbar_hard: kp 50 and force limit +-50 on every hand servo but WRJ2, which keeps
+     kp 10, +-10. Included by h1strong.xml; the classes are those of shadow_servos.xml. -->
 <mujoco model="shadow_servos_strong">
   <default>
     <default class="shadow_servo_WRJ2">

@@ -1,7 +1,8 @@
 <!-- The built-in H1 in Humanoid-Bench's "pole" scene (envs/h1_pos_pole.xml). -->
 <mujoco model="h1-pole">
-  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's
-       eulerdamp; the linesearch is fixed at 50 iterations, as HB's ls_iterations (HB §4.2). -->
+  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's eulerdamp;
+       the linesearch is fixed at 50 iterations, as HB's ls_iterations: the same physics
+       (docs/humanoid_bench.md §5). -->
   <option timestep="0.002" iterations="100" solver="Newton"/>
   <include file="floor.xml"/>
   <include file="../models/h1.xml"/>

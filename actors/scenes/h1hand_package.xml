@@ -1,7 +1,8 @@
 <!-- The built-in h1hand in Humanoid-Bench's "package" scene (envs/h1hand_pos_package.xml). -->
 <mujoco model="h1hand-package">
-  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's
-       eulerdamp; the linesearch is fixed at 50 iterations, as HB's ls_iterations (HB §4.2). -->
+  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's eulerdamp;
+       the linesearch is fixed at 50 iterations, as HB's ls_iterations: the same physics
+       (docs/humanoid_bench.md §5). -->
   <option timestep="0.002" iterations="100" solver="Newton"/>
   <include file="floor.xml"/>
   <include file="../models/h1hand.xml"/>

@@ -3,8 +3,9 @@
      with both hands closed around it, arms straight up (shoulder roll +-3.11), and the keyframe
      also holds that grasp as servo targets. -->
 <mujoco model="h1strong-highbar_hard">
-  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's
-       eulerdamp; the linesearch is fixed at 50 iterations, as HB's ls_iterations (HB §4.2). -->
+  <!-- Newton, 100 iterations; Euler integration damps joints implicitly, as HB's eulerdamp;
+       the linesearch is fixed at 50 iterations, as HB's ls_iterations: the same physics
+       (docs/humanoid_bench.md §5). -->
   <option timestep="0.002" iterations="100" solver="Newton"/>
   <include file="floor.xml"/>
   <include file="../models/h1strong.xml"/>

@@ -5,6 +5,7 @@
 
 #include "actors/sim/mujoco_util.h"
 #include "actors/sim/tolerance.h"
+#include "tasks/catalogue.h"
 
 namespace flam::sim {
 namespace {
@@ -19,13 +20,11 @@ class CartpoleSwingup : public Task {
 
   int ObsDim(const mjModel& m) const override { return 3 + m.nv; }
   const std::vector<std::string>& TermNames() const override { return terms_; }
-  int FrameSkip() const override { return 2; }          // TD-MPC2's DMC action repeat
-  int MaxEpisodeSteps() const override { return 500; }  // Timeout(max_episode_steps=500)
+  int FrameSkip() const override { return 2; }  // TD-MPC2's DMC action repeat
+  int MaxEpisodeSteps() const override { return def_.episode_length; }
   double ResetNoise() const override { return 0; }
   Stepping stepping() const override { return Stepping::kDmControl; }
-  double SuccessBar() const override {
-    return 800;
-  }  // TD-MPC2 reaches ~850 (results/cartpole-swingup.csv)
+  double SuccessBar() const override { return def_.success_bar; }
 
   // Balance.initialize_episode with swing_up: cart near the middle, pole hanging down.
   void Reset(const mjModel& m, mjData& d, Rng& rng) override {
@@ -60,6 +59,7 @@ class CartpoleSwingup : public Task {
  private:
   int slider_ = -1, hinge_ = -1, pole_ = -1;
   std::vector<std::string> terms_ = {"upright", "centered", "small_control", "small_velocity"};
+  const tasks::TaskDef& def_ = tasks::FindTaskDef("cartpole-swingup");
   Tolerance centered_{{0, 0, 2}};
   Tolerance small_control_{{0, 0, 1, Sigmoid::kQuadratic, 0}};
   Tolerance small_velocity_{{0, 0, 5}};

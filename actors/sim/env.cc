@@ -111,9 +111,9 @@ void Env::MoveSupport(std::span<const double, 3> pos, std::span<const double, 4>
 void Env::ResetPhysics() {
   const mjModel& m = *model_;
   mjData& d = *data_;
-  // HB §3.5: keyframe 0 (qpos, qvel, ctrl), forward, U(-w, w) on every qpos entry, forward, then
-  // the task's randomisation and one more forward (so, unlike package's reference reset, the first
-  // observation already sees where the task moved things).
+  // docs/humanoid_bench.md §8: keyframe 0 (qpos, qvel, ctrl), forward, U(-w, w) on every qpos
+  // entry, forward, then the task's randomisation and one more forward (so, unlike package's
+  // reference reset, the first observation already sees where the task moved things).
   mj_resetData(&m, &d);
   mj_resetDataKeyframe(&m, &d, 0);
   for (const GravComp& g : gravcomp_) {
@@ -143,7 +143,7 @@ const StepResult& Env::Step(std::span<const float> action) {
                      ") is " + (std::isnan(action[i]) ? "NaN" : "infinite"));
     }
   }
-  // HB §2.1 in float32, as numpy computes it from the float32 action box.
+  // docs/humanoid_bench.md §6, in float32 as numpy computes it from the float32 action box.
   for (int i = 0; i < m.nu; ++i) {
     const float a = action[i];
     d.ctrl[i] = (a + 1.0f) / 2.0f * (ctrl_high_[i] - ctrl_low_[i]) + ctrl_low_[i];
@@ -182,7 +182,8 @@ void Env::Advance() {
 }
 
 void Env::Evaluate() {
-  // HB §8.1: straight after the substeps, derived quantities are those of the last substep's start.
+  // docs/humanoid_bench.md §8: straight after the substeps, derived quantities are those of the
+  // last substep's start.
   const mjModel& m = *model_;
   const mjData& d = *data_;
   task_->Observe(m, d, obs_);

@@ -4,8 +4,8 @@
 // (actors/sim/registry.h).
 //
 //   auto env = flam::sim::MakeEnv("h1-walk-v0");          // throws EnvError on a bad id or asset
-//   dir std::span<const float> obs = env->Reset(seed); const flam::sim::StepResult& r =
-//   env->Step(action);   // action in [-1, 1]^action_dim
+//   std::span<const float> obs = env->Reset(seed);
+//   const flam::sim::StepResult& r = env->Step(action);  // action in [-1, 1]^action_dim
 //
 // An Env is single-threaded: one Env (one mjData) per worker thread. Step and Reset never allocate;
 // the spans they return point into buffers the Env owns and stay valid until the next Step/Reset.
@@ -43,7 +43,7 @@ struct EnvSpec {
   int max_episode_steps = 0;  // Step() reports truncated at this many steps
   int frame_skip = 0;         // physics steps per env step
   double control_dt = 0;      // s per env step = frame_skip * timestep
-  double success_bar = 0;     // episode return that indicates success (HB "dashed line")
+  double success_bar = 0;     // return that indicates success (docs/humanoid_bench.md §12)
   std::vector<std::string> reward_terms;  // names of StepResult::reward_terms, in order
   std::vector<std::string> action_names;  // actuator names, in action order
   std::string model_source;               // the MJCF file compiled (built-in or the user's assets)
@@ -81,10 +81,10 @@ class Env {
   // randomisation, all drawn from `seed` (same seed, same episode, bit for bit). Returns o_0.
   std::span<const float> Reset(uint64_t seed);
 
-  // Maps action a in [-1, 1] to ctrl = (a+1)/2*(high-low)+low in float32 (HB §2.1; not clipped,
-  // MuJoCo clamps), runs frame_skip mj_step calls, and computes obs, reward and termination
-  // straight after them (HB §8.1). Throws EnvError on a wrong size or a non-finite entry,
-  // std::logic_error when called before Reset or after the episode ended.
+  // Maps action a in [-1, 1] to ctrl = (a+1)/2*(high-low)+low in float32 (docs/humanoid_bench.md
+  // §6; not clipped, MuJoCo clamps), runs frame_skip mj_step calls, and computes obs, reward and
+  // termination straight after them (§8 there). Throws EnvError on a wrong size or a non-finite
+  // entry, std::logic_error when called before Reset or after the episode ended.
   const StepResult& Step(std::span<const float> action);
 
   // Writes the robot pose in the layout of idl/robot_pose.h (base pos, base quat w x y z, then the
@@ -127,7 +127,8 @@ class Env {
   DataPtr data_;
   std::unique_ptr<Task> task_;
   Rng rng_;
-  std::vector<float> ctrl_low_;  // float32 ctrlrange, as gymnasium builds the action box (HB §8.2)
+  // float32 ctrlrange, as gymnasium builds the action box (docs/humanoid_bench.md §6).
+  std::vector<float> ctrl_low_;
   std::vector<float> ctrl_high_;
   std::vector<float> obs_;
   std::vector<double> terms_;

@@ -3,7 +3,7 @@
 //
 // The env file and every file it includes are read, patched in memory and handed to MuJoCo through
 // its virtual file system; meshes and textures are read from the asset directory. The patches
-// (HUMANOID_BENCH.md §4.2) keep the physics of MuJoCo 3 except where noted:
+// (docs/humanoid_bench.md §5) keep the physics of MuJoCo 3 except where noted:
 //   1. <position kp kv> in a default class -> <general> with gain kp and bias (0, -kp, -kv), and
 //      the actuators of those classes <position> -> <general> (2.2.2 has no kv and would drop it).
 //   2. <option ls_iterations="50"> removed (2.2.2's Newton linesearch is fixed at 50 iterations).

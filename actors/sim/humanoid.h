@@ -1,6 +1,6 @@
 // What the Humanoid-Bench rewards read from an H1 (humanoid_bench/robots.py), resolved by name once
 // per model so it works for the built-in H1, Humanoid-Bench's h1 and h1hand alike, and the shared
-// reward building blocks of HUMANOID_BENCH.md §3.2.
+// reward building blocks of docs/humanoid_bench.md §9.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -24,7 +24,7 @@ class HumanoidView {
   const mjtNum* ComVelocity(const mjData& d) const { return d.sensordata + com_vel_adr_; }
   const mjtNum* ImuPos(const mjData& d) const { return d.site_xpos + 3 * imu_; }
   // The left_hand / right_hand sites: fixed on the elbow links, 0.31 m along them, even on h1hand
-  // (they do not follow the Shadow palm; HB §8.9).
+  // (they do not follow the Shadow palm; docs/humanoid_bench.md §2).
   const mjtNum* LeftHandPos(const mjData& d) const { return d.site_xpos + 3 * left_hand_; }
   const mjtNum* RightHandPos(const mjData& d) const { return d.site_xpos + 3 * right_hand_; }
   double LeftFootHeight(const mjData& d) const { return d.site_xpos[3 * left_foot_ + 2]; }
@@ -44,7 +44,7 @@ class HumanoidView {
   int robot_nq_ = 0, robot_nv_ = 0;
 };
 
-// HUMANOID_BENCH.md §3.2 building blocks, each a tolerance with the reference's parameters.
+// docs/humanoid_bench.md §9 building blocks, each a tolerance with the reference's parameters.
 namespace hb {
 
 inline constexpr double kStandHeight = 1.65;  // head height above which standing = 1

@@ -1,6 +1,6 @@
 // The base of every Humanoid-Bench task on an H1 (locomotion_tasks.h, manipulation_tasks.h): the
 // named robot quantities (HumanoidView), small_control, the term names and the success bar, and the
-// stand-and-move terms most rewards share (HUMANOID_BENCH.md §3.2).
+// stand-and-move terms most rewards share (docs/humanoid_bench.md §9).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -8,28 +8,33 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "actors/sim/humanoid.h"
 #include "actors/sim/task.h"
 #include "actors/sim/tolerance.h"
+#include "tasks/catalogue.h"
 
 namespace flam::sim {
 
 class HumanoidTask : public Task {
  public:
-  HumanoidTask(std::vector<std::string> terms, double success_bar)
-      : terms_(std::move(terms)), success_bar_(success_bar) {}
+  // `name`: the task's catalogue name (tasks/catalogue.h), which owns its episode length and bar.
+  HumanoidTask(std::vector<std::string> terms, std::string_view name)
+      : terms_(std::move(terms)), def_(tasks::FindTaskDef(name)) {}
 
   void Bind(const mjModel& m) override { view_.emplace(m); }
   const std::vector<std::string>& TermNames() const override { return terms_; }
-  double SuccessBar() const override { return success_bar_; }
+  double SuccessBar() const override { return def_.success_bar; }
+  int MaxEpisodeSteps() const override { return def_.episode_length; }
 
  protected:
   const HumanoidView& view() const { return *view_; }
 
-  // The terms most tasks share (HB §3.2): standing, upright, their product, small_control, move.
+  // The terms most tasks share (docs/humanoid_bench.md §9): standing, upright, their product,
+  // small_control, move.
   struct StandMove {
     double standing, upright, stand_reward, small_control, move;
   };
@@ -47,11 +52,11 @@ class HumanoidTask : public Task {
   std::optional<HumanoidView> view_;
   hb::SmallControl small_control_;
   std::vector<std::string> terms_;
-  double success_bar_;
+  const tasks::TaskDef& def_;
 };
 
 // True if any contact satisfies `hit(geom1, geom2)` (the contact list is that of the last
-// substep's forward pass, HB §8.1).
+// substep's forward pass, docs/humanoid_bench.md §8).
 template <class Pred>
 bool AnyContact(const mjData& d, Pred hit) {
   for (int i = 0; i < d.ncon; ++i) {

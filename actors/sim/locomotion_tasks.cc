@@ -31,20 +31,25 @@ class GeomSet {
   std::vector<char> in_;
 };
 
-// Stand, Walk, Run (basic_locomotion_envs.py: Walk, Stand, Run; HB §3.3):
+// Stand, Walk, Run (basic_locomotion_envs.py: Walk, Stand, Run; docs/humanoid_bench.md §10):
 //   speed 0: small_control * standing * upright * dont_move
 //   speed s: small_control * standing * upright * move(s)
 class WalkTask : public HumanoidTask {
  public:
-  WalkTask(double speed, double success_bar)
+  // `name`: stand, walk or run; the catalogue owns its speed.
+  explicit WalkTask(std::string_view name) : WalkTask(name, tasks::FindTaskDef(name).move_speed) {}
+
+ private:
+  WalkTask(std::string_view name, double speed)
       : HumanoidTask(speed == 0 ? std::vector<std::string>{"small_control", "stand_reward",
                                                            "dont_move", "standing", "upright"}
                                 : std::vector<std::string>{"stand_reward", "small_control", "move",
                                                            "standing", "upright"},
-                     success_bar),
+                     name),
         speed_(speed),
         move_(hb::Move(speed == 0 ? 1 : speed)) {}  // move_ is unused when standing
 
+ public:
   double Reward(const mjModel& m, const mjData& d, std::span<double> t) override {
     const StandMove b = ComputeStandMove(m, d, standing_, upright_, move_);
     if (speed_ == 0) {
@@ -75,7 +80,7 @@ class HurdleTask : public HumanoidTask {
   HurdleTask()
       : HumanoidTask({"stand_reward", "small_control", "move", "standing", "upright",
                       "wall_collision_discount"},
-                     700) {}
+                     "hurdle") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -111,7 +116,7 @@ class CrawlTask : public HumanoidTask {
   CrawlTask()
       : HumanoidTask(
             {"crawling", "crawling_head", "small_control", "move", "in_tunnel", "reward_xquat"},
-            700) {}
+            "crawl") {}
 
   double Reward(const mjModel& m, const mjData& d, std::span<double> t) override {
     const double small_control = small_control_(m, d);
@@ -149,7 +154,7 @@ class MazeTask : public HumanoidTask {
   MazeTask()
       : HumanoidTask({"stand_reward", "small_control", "move", "wall_collision_discount",
                       "stage_convert_reward", "checkpoint_proximity_reward", "success_subtasks"},
-                     1200) {}
+                     "maze") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -220,7 +225,7 @@ class PoleTask : public HumanoidTask {
   PoleTask()
       : HumanoidTask(
             {"stand_reward", "small_control", "move", "standing", "upright", "collision_discount"},
-            700) {}
+            "pole") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -257,7 +262,7 @@ class SitTask : public HumanoidTask {
   explicit SitTask(bool hard)
       : HumanoidTask(
             {"small_control", "sit_reward", "dont_move", "sitting", "upright", "sitting_posture"},
-            750),
+            hard ? "sit_hard" : "sit_simple"),
         hard_(hard) {}
 
   void Bind(const mjModel& m) override {
@@ -306,8 +311,8 @@ class SitTask : public HumanoidTask {
 // the board, or anything but the sphere touches the floor.
 class BalanceTask : public HumanoidTask {
  public:
-  BalanceTask()
-      : HumanoidTask({"small_control", "stand_reward", "dont_move", "standing", "upright"}, 800) {}
+  explicit BalanceTask(std::string_view name)
+      : HumanoidTask({"small_control", "stand_reward", "dont_move", "standing", "upright"}, name) {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -347,8 +352,8 @@ class BalanceTask : public HumanoidTask {
 // move(1)
 class ClimbTask : public HumanoidTask {
  public:
-  ClimbTask()
-      : HumanoidTask({"stand_reward", "small_control", "move", "standing", "upright"}, 700) {}
+  explicit ClimbTask(std::string_view name)
+      : HumanoidTask({"stand_reward", "small_control", "move", "standing", "upright"}, name) {}
 
   double Reward(const mjModel& m, const mjData& d, std::span<double> t) override {
     const double h = view().HeadHeight(d);
@@ -380,7 +385,7 @@ class ReachTask : public HumanoidTask {
   ReachTask()
       : HumanoidTask(
             {"hand_dist", "healthy_reward", "motion_penalty", "reward_close", "reward_success"},
-            12000) {}
+            "reach") {}
 
   int ObsDim(const mjModel& m) const override {
     const HumanoidView v(m);
@@ -424,27 +429,17 @@ class ReachTask : public HumanoidTask {
 
 }  // namespace
 
-const std::vector<std::string_view>& LocomotionTaskNames() {
-  static const std::vector<std::string_view> names = {
-      "stand",        "walk",  "run",        "reach",    "hurdle",
-      "crawl",        "maze",  "sit_simple", "sit_hard", "balance_simple",
-      "balance_hard", "stair", "slide",      "pole"};
-  return names;
-}
-
 std::unique_ptr<Task> MakeLocomotionTask(std::string_view name) {
-  // Success bars: HUMANOID_BENCH.md §3.3 / §6.
-  if (name == "stand") return std::make_unique<WalkTask>(0, 800);
-  if (name == "walk") return std::make_unique<WalkTask>(1, 700);
-  if (name == "run") return std::make_unique<WalkTask>(5, 700);
+  if (name == "stand" || name == "walk" || name == "run") return std::make_unique<WalkTask>(name);
   if (name == "reach") return std::make_unique<ReachTask>();
   if (name == "hurdle") return std::make_unique<HurdleTask>();
   if (name == "crawl") return std::make_unique<CrawlTask>();
   if (name == "maze") return std::make_unique<MazeTask>();
   if (name == "sit_simple") return std::make_unique<SitTask>(false);
   if (name == "sit_hard") return std::make_unique<SitTask>(true);
-  if (name == "balance_simple" || name == "balance_hard") return std::make_unique<BalanceTask>();
-  if (name == "stair" || name == "slide") return std::make_unique<ClimbTask>();
+  if (name == "balance_simple" || name == "balance_hard")
+    return std::make_unique<BalanceTask>(name);
+  if (name == "stair" || name == "slide") return std::make_unique<ClimbTask>(name);
   if (name == "pole") return std::make_unique<PoleTask>();
   throw std::invalid_argument("unknown locomotion task '" + std::string(name) + "'");
 }

@@ -50,7 +50,7 @@ class DoorTask : public HumanoidTask {
       : HumanoidTask(
             {"stand_reward", "small_control", "door_openness_reward", "door_hatch_openness_reward",
              "hand_hatch_proximity_reward", "passage_reward"},
-            600) {}
+            "door") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -92,7 +92,7 @@ class DoorTask : public HumanoidTask {
 // Observation: robot qpos, robot qvel, left hand site, goal, box position, box linear velocity.
 class PushTask : public HumanoidTask {
  public:
-  PushTask() : HumanoidTask({"target_dist", "hand_dist", "reward_success"}, 700) {}
+  PushTask() : HumanoidTask({"target_dist", "hand_dist", "reward_success"}, "push") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -104,8 +104,6 @@ class PushTask : public HumanoidTask {
     const HumanoidView v(m);
     return v.robot_nq() + v.robot_nv() + 12;
   }
-  int MaxEpisodeSteps() const override { return 500; }
-
   void Reset(const mjModel& m, mjData& d, Rng& rng) override {
     goal_[0] = rng.Uniform(0.7, 1.0);
     goal_[1] = rng.Uniform(-0.5, 0.5);
@@ -149,7 +147,7 @@ class PackageTask : public HumanoidTask {
       : HumanoidTask(
             {"stand_reward", "small_control", "dist_package_destination", "dist_hand_package_right",
              "dist_hand_package_left", "package_height", "success"},
-            1500) {}
+            "package") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -223,7 +221,7 @@ class BasketballTask : public HumanoidTask {
   BasketballTask()
       : HumanoidTask({"reward_hand_proximity", "reward_ball_success", "stand_reward",
                       "small_control", "success_subtasks", "success"},
-                     1200) {}
+                     "basketball") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -233,8 +231,6 @@ class BasketballTask : public HumanoidTask {
     ball_v_ = JointDofAdr(m, "free_basketball");
     hoop_ = RequireId(m, mjOBJ_SITE, "hoop_center", "site");
   }
-
-  int MaxEpisodeSteps() const override { return 500; }
 
   void Reset(const mjModel& m, mjData& d, Rng& rng) override {
     // Basketball.reset_model: angle U(0, 1) * 1.45 * (+-1); the ball 1.5 m away at that angle,
@@ -297,7 +293,7 @@ class CabinetTask : public HumanoidTask {
       : HumanoidTask({"stand_reward", "small_control", "success_subtasks", "success",
                       "subtask_reward", "door_openness_reward", "drawer_cube_proximity_reward",
                       "secondary_door_openness_reward"},
-                     2500) {}
+                     "cabinet") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -393,7 +389,7 @@ class TruckTask : public HumanoidTask {
       : HumanoidTask({"upright", "reward_robot_package_truck", "reward_robot_package_picked_up",
                       "reward_package_table", "packages_on_truck", "packages_picked_up",
                       "packages_on_table", "success", "event_reward"},
-                     3000) {}
+                     "truck") {}
 
   void Bind(const mjModel& m) override {
     HumanoidTask::Bind(m);
@@ -506,7 +502,8 @@ class TruckTask : public HumanoidTask {
 // below 2 m. No reset noise (see the header).
 class HighbarTask : public HumanoidTask {
  public:
-  HighbarTask() : HumanoidTask({"upright_reward", "feet_reward", "small_control"}, 750) {}
+  HighbarTask()
+      : HumanoidTask({"upright_reward", "feet_reward", "small_control"}, "highbar_hard") {}
 
   double ResetNoise() const override { return 0; }
 
@@ -528,12 +525,6 @@ class HighbarTask : public HumanoidTask {
 };
 
 }  // namespace
-
-const std::vector<std::string_view>& ManipulationTaskNames() {
-  static const std::vector<std::string_view> names = {
-      "door", "push", "cabinet", "truck", "package", "basketball", "highbar_hard"};
-  return names;
-}
 
 std::unique_ptr<Task> MakeManipulationTask(std::string_view name) {
   if (name == "door") return std::make_unique<DoorTask>();

@@ -1,5 +1,5 @@
 // The Humanoid-Bench manipulation tasks of the FLAM paper on the H1 with hands
-// (HUMANOID_BENCH.md §3.4; humanoid_bench/envs/<task>.py): door, push, cabinet, truck, package,
+// (docs/humanoid_bench.md §11; humanoid_bench/envs/<task>.py): door, push, cabinet, truck, package,
 // basketball and highbar_hard, each a Task with the reference's observation, reward terms,
 // termination, episode length and randomisation (drawn from the env's seed).
 //
@@ -23,11 +23,8 @@
 
 namespace flam::sim {
 
-// door, push, cabinet, truck, package, basketball, highbar_hard.
-const std::vector<std::string_view>& ManipulationTaskNames();
-
-// The task named `name` (one of ManipulationTaskNames), unbound. Throws std::invalid_argument
-// otherwise.
+// The task named `name` (one of tasks::TaskNames(tasks::Kind::kManipulation), tasks/catalogue.h),
+// unbound. Throws std::invalid_argument otherwise.
 std::unique_ptr<Task> MakeManipulationTask(std::string_view name);
 
 }  // namespace flam::sim

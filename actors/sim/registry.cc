@@ -1,6 +1,6 @@
 #include "actors/sim/registry.h"
 
-#include <map>
+#include <fmt/format.h>
 
 #include "actors/sim/cartpole.h"
 #include "actors/sim/hb_assets.h"
@@ -8,44 +8,17 @@
 #include "actors/sim/manipulation_tasks.h"
 #include "actors/sim/task.h"
 #include "common/data_path.h"
+#include "tasks/catalogue.h"
 
 namespace flam::sim {
 namespace {
 
-struct Entry {
-  std::string robot;  // "h1", "h1hand", "h1strong", "dmc"
-  std::string task;
-  bool manipulation = false;
-};
-
-const std::map<std::string, Entry, std::less<>>& Table() {
-  static const std::map<std::string, Entry, std::less<>> table = [] {
-    std::map<std::string, Entry, std::less<>> t;
-    auto add = [&](const std::string& robot, std::string_view task, bool manipulation) {
-      t[robot + "-" + std::string(task) + "-v0"] = {robot, std::string(task), manipulation};
-    };
-    for (const char* robot : {"h1", "h1hand"}) {
-      for (std::string_view task : LocomotionTaskNames()) add(robot, task, false);
-    }
-    // HB §3.4: the manipulation tasks are h1hand's, but for highbar_hard, which Humanoid-Bench
-    // only runs on h1strong (its only env file is envs/h1strong_pos_highbar_hard.xml).
-    for (std::string_view task : ManipulationTaskNames()) {
-      add(task == "highbar_hard" ? "h1strong" : "h1hand", task, true);
-    }
-    t["dmc-cartpole-swingup-v0"] = {"dmc", "cartpole-swingup"};
-    return t;
-  }();
-  return table;
-}
-
-const Entry& Lookup(std::string_view id) {
-  const auto it = Table().find(id);
-  if (it == Table().end()) {
-    std::string known;
-    for (const auto& [k, v] : Table()) known += (known.empty() ? "" : ", ") + k;
-    throw EnvError("unknown task id '" + std::string(id) + "'; known ids: " + known);
+const tasks::TaskEntry& Lookup(std::string_view id) {
+  try {
+    return tasks::FindTask(id);
+  } catch (const tasks::UnknownTask& e) {
+    throw EnvError(e.what());
   }
-  return it->second;
 }
 
 LoadedModel LoadBuiltIn(const std::string& relative) {
@@ -70,38 +43,52 @@ LoadedModel LoadBuiltIn(const std::string& relative) {
 
 std::vector<std::string> EnvIds() {
   std::vector<std::string> ids;
-  for (const auto& [id, entry] : Table()) ids.push_back(id);
+  for (const tasks::TaskEntry& e : tasks::AllTasks()) ids.push_back(e.id);
   return ids;
 }
 
-bool IsEnvId(std::string_view id) { return Table().count(id) > 0; }
+bool IsEnvId(std::string_view id) { return tasks::TryFindTask(id) != nullptr; }
 
 std::unique_ptr<Env> MakeEnv(std::string_view id, const EnvOptions& options) {
-  const Entry& e = Lookup(id);
+  const tasks::TaskEntry& entry = Lookup(id);
+  const std::string& robot = entry.robot;
+  const std::string task(entry.def->name);
   EnvSpec identity;
   identity.id = std::string(id);
-  identity.robot = e.robot;
-  identity.task = e.task;
+  identity.robot = robot;
+  identity.task = task;
   if (options.support) {
-    if (!options.assets_dir.empty() || (e.robot != "h1" && e.robot != "h1hand") ||
-        (e.task != "stand" && e.task != "walk" && e.task != "run")) {
+    if (!options.assets_dir.empty() || (robot != "h1" && robot != "h1hand") ||
+        (task != "stand" && task != "walk" && task != "run")) {
       throw EnvError(
           "a support (--support) needs a built-in h1 or h1hand stand, walk or run task; '" +
           std::string(id) + "'" + (options.assets_dir.empty() ? "" : " with --assets") +
           " has none");
     }
   }
-  if (e.robot == "dmc") {
-    return std::make_unique<Env>(identity, LoadBuiltIn("actors/models/cartpole.xml"),
-                                 MakeCartpoleSwingupTask());
+  std::unique_ptr<Env> env;
+  if (entry.def->kind == tasks::Kind::kControl) {
+    env = std::make_unique<Env>(identity, LoadBuiltIn("actors/models/cartpole.xml"),
+                                MakeCartpoleSwingupTask());
+  } else {
+    LoadedModel model = options.support ? LoadBuiltIn("actors/scenes/" + robot + "_supported.xml")
+                        : options.assets_dir.empty()
+                            ? LoadBuiltIn("actors/scenes/" + robot + "_" + task + ".xml")
+                            : LoadHumanoidBenchEnv(options.assets_dir, robot, task);
+    env = std::make_unique<Env>(identity, std::move(model),
+                                entry.def->kind == tasks::Kind::kManipulation
+                                    ? MakeManipulationTask(task)
+                                    : MakeLocomotionTask(task));
   }
-  LoadedModel model = options.support ? LoadBuiltIn("actors/scenes/" + e.robot + "_supported.xml")
-                      : options.assets_dir.empty()
-                          ? LoadBuiltIn("actors/scenes/" + e.robot + "_" + e.task + ".xml")
-                          : LoadHumanoidBenchEnv(options.assets_dir, e.robot, e.task);
-  return std::make_unique<Env>(
-      identity, std::move(model),
-      e.manipulation ? MakeManipulationTask(e.task) : MakeLocomotionTask(e.task));
+  // The catalogue owns the sizes every other process relies on; a model that disagrees is refused.
+  const EnvSpec& spec = env->spec();
+  if (spec.obs_dim != entry.obs_dim || spec.action_dim != entry.action_dim) {
+    throw EnvError(fmt::format(
+        "{}: {} gives observations of {} and actions of {}, but the task catalogue "
+        "(tasks/catalogue.cc) says {} and {}",
+        id, spec.model_source, spec.obs_dim, spec.action_dim, entry.obs_dim, entry.action_dim));
+  }
+  return env;
 }
 
 }  // namespace flam::sim

@@ -38,7 +38,7 @@ class Task {
   enum class Stepping { kGymnasium, kDmControl };
   virtual Stepping stepping() const { return Stepping::kGymnasium; }
 
-  // Width of the U(-w, w) noise added to every qpos entry at reset (HB §3.5).
+  // Width of the U(-w, w) noise added to every qpos entry at reset (docs/humanoid_bench.md §8).
   virtual double ResetNoise() const { return 0.01; }
 
   // Task randomisation after the generic reset (keyframe + noise + mj_forward). May change
@@ -49,7 +49,7 @@ class Task {
   // its destination body (model.body_pos). The change persists until the next reset, as there.
   virtual void ResetModel(mjModel& m, Rng& rng) {}
 
-  // Writes ObsDim floats. Default: qpos then qvel (HB §2.2).
+  // Writes ObsDim floats. Default: qpos then qvel (docs/humanoid_bench.md §7).
   virtual void Observe(const mjModel& m, const mjData& d, std::span<float> obs) const;
 
   // Returns the reward and writes one value per TermNames() entry.

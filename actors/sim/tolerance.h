@@ -1,6 +1,6 @@
-// dm_control's reward shaping primitive `rewards.tolerance` and its sigmoids (HUMANOID_BENCH.md
-// §3.1; dm_control/utils/rewards.py). The only implementation in the project: every shaped term
-// uses it.
+// dm_control's reward shaping primitive `rewards.tolerance` and its sigmoids
+// (docs/humanoid_bench.md §9; dm_control/utils/rewards.py). The only implementation in the project:
+// every shaped term uses it.
 #pragma once
 
 #include <limits>

@@ -1,10 +1,10 @@
 // flam-fit-collision: fits the built-in H1's primitive collision geoms to Humanoid-Bench's meshes
 // (H1 STLs, Shadow hand OBJs) and writes them into the model file.
 //
-//   flam-fit-collision --meshes ../shared/reference/humanoid_bench/assets/h1/assets
+//   flam-fit-collision --meshes <humanoid_bench>/assets/h1/assets
 //       --model actors/models/h1.xml --write
-//   flam-fit-collision --meshes ../shared/reference/humanoid_bench/assets/h1/assets
-//       --meshes ../shared/reference/humanoid_bench/assets/shadow_hand_menagerie/assets
+//   flam-fit-collision --meshes <humanoid_bench>/assets/h1/assets
+//       --meshes <humanoid_bench>/assets/shadow_hand_menagerie/assets
 //       --model actors/models/h1hand_body.xml --write
 //
 // In the model, fitted geoms are the <geom> lines right after a marker comment

@@ -4,20 +4,22 @@
 # MPPI with half the reference's samples (256 of 512) and 4 of its 6 iterations; the reference's
 # seed phase (5 episodes of 1000 steps), 100k env steps, 3 evaluation episodes every --eval-freq
 # steps and at the end.
-model_size: "1"
-enc_dim: 128
-mlp_dim: 128
-latent_dim: 64
-batch_size: 128
-mpc: true
-num_samples: 256
-iterations: 4
-steps: 100000
-seed_steps: 5000
-eval_episodes: 3
-threads: 1
-blas_threads: 1
-# A checkpoint every 20k steps with its replay buffer (~40 MB): an interrupted run resumes exactly.
-save_buffer: true
-checkpoint_freq: 20000
-progress_interval: 120
+learner:
+  model_size: "1"
+  enc_dim: 128
+  mlp_dim: 128
+  latent_dim: 64
+  batch_size: 128
+  mpc: true
+  num_samples: 256
+  iterations: 4
+  steps: 100000
+  seed_steps: 5000
+  eval_episodes: 3
+  threads: 1
+  blas_threads: 1
+  # A checkpoint every 20k steps with its replay buffer (~40 MB): an interrupted run resumes
+  # exactly.
+  save_buffer: true
+  checkpoint_freq: 20000
+  progress_interval: 120

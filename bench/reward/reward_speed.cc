@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/statistics.h"
 #include "reward_service/reward/segment_labeler.h"
 
 namespace flam::bench {
@@ -78,6 +79,8 @@ nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::Rewa
     poses.push_back(Trajectory(146, 0.3 * i));
     rewards.emplace_back(145, 1.0f);
   }
+  reward::TaskRewardParams walk;  // Eq. 7's constants of a locomotion task
+  reward::LookupTask("h1-walk-v0", walk);
   double best_rate = 0;
   for (int batch : {1, 8, 32}) {
     std::vector<reward::SegmentRequest> req(static_cast<size_t>(batch));
@@ -86,7 +89,7 @@ nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::Rewa
       r.pose = poses[static_cast<size_t>(i)];
       r.task_reward = rewards[static_cast<size_t>(i)];
       r.n_steps = 145;
-      r.params = {1.0, 750, 1000};
+      r.params = walk;
       r.seed = static_cast<uint64_t>(i);
     }
     std::vector<reward::SegmentLabels> out;
@@ -101,12 +104,11 @@ nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::Rewa
       segments += batch;
     }
     const double rate = static_cast<double>(segments) / Seconds(t0);
-    std::sort(latency.begin(), latency.end());
     best_rate = std::max(best_rate, rate);
     j["batches"].push_back({{"batch", batch},
                             {"segments_per_s", rate},
                             {"ms_per_segment", 1000 / rate},
-                            {"batch_latency_ms_median", 1000 * latency[latency.size() / 2]},
+                            {"batch_latency_ms_median", 1000 * flam::common::Median(latency)},
                             {"env_steps_per_s_covered", rate * 145}});
   }
   // Reference: one forward of a RoHM-PoseNet-sized network, batch 1, T = 143 frames + 1 token.

@@ -11,6 +11,7 @@
 
 #include "common/cli.h"
 #include "common/config.h"
+#include "common/run_config.h"
 #include "common/shutdown.h"
 #include "deploy/monitor/run_view.h"
 #include "idl/transport/transport.h"
@@ -24,7 +25,7 @@ struct TopConfig {
   void Visit(V& v) {
     v.Section("run", run);
     v.Section("transport", transport);
-    for (const char* other : {"actor", "reward", "learner", "launch"}) v.Ignore(other);
+    flam::common::IgnoreOtherSections(v, {"run", "transport"});
   }
 };
 

@@ -18,6 +18,7 @@
 
 #include "common/cli.h"
 #include "common/config.h"
+#include "common/run_config.h"
 #include "idl/transport/security.h"
 #include "idl/transport/transport.h"
 
@@ -28,7 +29,7 @@ struct SecurityToolConfig {
   template <class V>
   void Visit(V& v) {
     v.Section("transport", transport);
-    for (const char* other : {"run", "actor", "reward", "learner", "launch"}) v.Ignore(other);
+    flam::common::IgnoreOtherSections(v, {"transport"});
   }
 };
 

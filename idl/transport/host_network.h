@@ -38,7 +38,7 @@ struct ServerAddress {
 ServerAddress ParseServerAddress(std::string_view key, std::string_view text);
 
 // The highest UDP port a participant of `config` may use under the RTPS port mapping (7400 + 250 *
-// domain + 11 + 2 * participant index, DDS.md §1); both vendors use that mapping.
+// domain + 11 + 2 * participant index, docs/transport.md §8); both vendors use that mapping.
 int HighestRtpsPort(const TransportConfig& config);
 
 // True for a valid run name: 1 to 64 characters of [A-Za-z0-9_.-] (it becomes the DDS partition

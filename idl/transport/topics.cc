@@ -17,9 +17,9 @@ namespace flam::transport {
 //  - 1,000 full-size segments written as fast as possible all arrive, in order
 //    (...ThousandFullSizeSegmentsArriveCompleteAndInOrder).
 // Transient-local also closes the cross-vendor start-up window in which volatile samples written
-// right after matching are skipped (DDS.md §1). The price: while a reader that crashed is still
-// matched (until its participant lease expires: TransportConfig::lease_ms, 6 s by default instead
-// of the vendors' 20 s Fast DDS / 10 s Cyclone), writers block on it.
+// right after matching are skipped (docs/transport.md §8). The price: while a reader that crashed
+// is still matched (until its participant lease expires: TransportConfig::lease_ms, 6 s by
+// default instead of the vendors' 20 s Fast DDS / 10 s Cyclone), writers block on it.
 // Same-process caveat: a keep-all reader at its resource limit in the SAME process as a Fast DDS
 // writer makes the writer neither block nor deliver (intra-process delivery bypasses the flow
 // control); the project's processes are separate, and tests put writer and reader in separate

@@ -1,4 +1,5 @@
-// The project's topics and their QoS, in one place (DESIGN.md "Topics"; DDS.md §3).
+// The project's topics and their QoS, in one place (docs/architecture.md §3; their QoS:
+// docs/transport.md §10).
 #pragma once
 
 #include <chrono>

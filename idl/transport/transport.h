@@ -56,7 +56,8 @@ struct TransportConfig {
   // UDP socket buffer size requested from the OS (clamped by net.core.rmem_max/wmem_max; the
   // participant warns when it is).
   int socket_buffer_bytes = 4 << 20;
-  // Reliable writers' heartbeat period (Fast DDS's 3 s default stalls repair; DDS.md §2).
+  // Reliable writers' heartbeat period: Fast DDS's 3 s default stalls repair (docs/transport.md
+  // §9 has the measurements).
   int heartbeat_ms = 50;
   // Participant liveliness: peers drop this participant (and unblock writers waiting for its
   // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself

@@ -4,13 +4,20 @@
 
 namespace flam::learner {
 
+double EffectiveLambda(double lambda, const std::string& task_id) {
+  if (lambda >= 0) return lambda;
+  reward::TaskRewardParams p;
+  return reward::LookupTask(task_id, p) ? p.lambda : 0.0;
+}
+
 FlamEpisodeLabeler::FlamEpisodeLabeler(const FlamRewardSettings& settings,
-                                       const std::string& task_id, uint64_t run_seed)
-    : settings_(settings), run_seed_(run_seed) {
-  if (!reward::LookupTask(settings.reward.equations, task_id, params_)) {
+                                       const std::string& task_id, int segment_steps,
+                                       uint64_t run_seed)
+    : settings_(settings), segment_steps_(segment_steps), run_seed_(run_seed) {
+  if (!reward::LookupTask(task_id, params_)) {
     throw common::ConfigError("task '" + task_id +
-                              "' is in neither reward.locomotion_tasks nor "
-                              "reward.manipulation_tasks, so it has no Eq. 7 constants (q)");
+                              "' has no stabilizing reward (no Eq. 7 q in the task catalogue, "
+                              "tasks/catalogue.cc); train it with --lambda -1");
   }
   if (settings.lambda >= 0) params_.lambda = settings.lambda;
   prior_ = reward::MotionPrior::Load(settings.reward.prior);
@@ -28,7 +35,7 @@ double FlamEpisodeLabeler::Label(uint64_t episode, std::span<const float> poses,
   }
   reward::EpisodeLabels labels;
   reward::LabelEpisode(*labeler_, poses, {}, task_reward, params_, run_seed_, /*actor_id=*/0,
-                       episode, settings_.segment_steps, labels);
+                       episode, segment_steps_, labels);
   double stab_return = 0;
   for (size_t t = 0; t < reward.size(); ++t) {
     reward[t] = labels.reward[t];

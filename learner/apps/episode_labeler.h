@@ -19,10 +19,11 @@
 
 namespace flam::learner {
 
-// The FLAM keys of flam-train-local's config (top level: lambda, segment_steps; the prior and the
-// Eq. 3-7 constants under `reward:`, as in the run file).
+// The FLAM keys of flam-train-local's config: lambda and stab_metrics in the `learner` section
+// (Visit), the prior and the Eq. 3-5 constants in the `reward` section (`reward`), under the run
+// file's names.
 struct FlamRewardSettings {
-  // `reward:` — the same keys as the run file's reward section (prior, Eq. 3-7 constants).
+  // `reward:` — the same keys as the run file's reward section (prior, Eq. 3-5 constants).
   struct Reward {
     // The reward service's DDIM step count, so both label alike.
     reward::PriorOptions prior = [] {
@@ -37,32 +38,31 @@ struct FlamRewardSettings {
       equations.Visit(v);
     }
   };
-  double lambda = 0;          // < 0: the task's value (Table I); 0: plain TD-MPC2
+  double lambda = common::kTaskLambda;
   bool stab_metrics = false;  // label with lambda 0 too, to log R_S (not trained on)
-  int segment_steps = 145;
   Reward reward;
 
+  // The `learner` section's FLAM keys.
   template <class V>
   void Visit(V& v) {
-    v.Field("lambda", lambda,
-            "Eq. 7 lambda: 0 trains plain TD-MPC2 (the default), < 0 takes the task's value "
-            "(paper Table I: 1, or 0.5 for crawl/sit_simple/sit_hard)",
-            common::Range<double>{-1, 100});
+    common::VisitLambda(v, lambda);
     v.Field("stab_metrics", stab_metrics,
             "compute and log R_S (train.csv stab_return) also when lambda is 0; the training "
             "reward stays R_T");
-    v.Field("segment_steps", segment_steps, "steps per labelled segment (l_s)",
-            common::Range<int>{1, 100000});
-    v.Section("reward", reward);
   }
 };
 
+// The lambda a run trains with: `lambda` itself when >= 0, else the task's (0 for a task without
+// a stabilizing reward).
+double EffectiveLambda(double lambda, const std::string& task_id);
+
 class FlamEpisodeLabeler final : public EpisodeLabeler {
  public:
-  // Throws common::ConfigError when the task has no Eq. 7 constants, reward::ModelFileError for a
-  // bad prior.
+  // Labels episodes in segments of `segment_steps` (run.segment_steps, l_s). Throws
+  // common::ConfigError when the task has no Eq. 7 constants, reward::ModelFileError for a bad
+  // prior.
   FlamEpisodeLabeler(const FlamRewardSettings& settings, const std::string& task_id,
-                     uint64_t run_seed);
+                     int segment_steps, uint64_t run_seed);
   ~FlamEpisodeLabeler() override;
 
   double Label(uint64_t episode, std::span<const float> poses, std::span<const float> task_reward,
@@ -74,6 +74,7 @@ class FlamEpisodeLabeler final : public EpisodeLabeler {
  private:
   FlamRewardSettings settings_;
   reward::TaskRewardParams params_;
+  int segment_steps_;
   uint64_t run_seed_;
   std::unique_ptr<reward::MotionPrior> prior_;
   std::unique_ptr<reward::SegmentLabeler> labeler_;

@@ -1,9 +1,10 @@
 // flam-train-local: single-process TD-MPC2 training (no DDS) on a task of the simulation library.
 //   flam-train-local --task h1-walk-v0 [--lambda L] [--assets DIR] [--config FILE]
-//                    [--set steps=100000] [--device cpu|cuda] [--threads N] [--work-dir DIR]
-//                    [--resume] [--list]
-// Config keys are the reference's (config.yaml) names, plus FLAM's lambda, segment_steps and
-// reward.* (learner/apps/episode_labeler.h); --print-config lists them all with help.
+//                    [--set learner.steps=100000] [--device cpu|cuda] [--threads N]
+//                    [--work-dir DIR] [--resume] [--list]
+// The config is a run file's dialect (learner/apps/train_local_config.h): run.{task,seed,...},
+// learner.{the reference's config.yaml names, lambda, ...} and reward.{prior, Eq. 3-5}; the
+// other sections of a run file are ignored. --print-config lists every key with its help.
 #include <iostream>
 
 #include "actors/sim/registry.h"
@@ -14,24 +15,9 @@
 #include "learner/apps/episode_labeler.h"
 #include "learner/apps/eval_video.h"
 #include "learner/apps/sim_env_adapter.h"
+#include "learner/apps/train_local_config.h"
 #include "learner/tdmpc2/runtime.h"
 #include "learner/train/trainer.h"
-
-namespace {
-
-struct Config {
-  flam::learner::TrainLocalConfig train;
-  flam::learner::FlamRewardSettings flam;
-  flam::learner::EvalVideoSettings video;
-  template <class V>
-  void Visit(V& v) {
-    train.Visit(v);
-    flam.Visit(v);
-    video.Visit(v);
-  }
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace flam;
@@ -48,7 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--work-dir", work_dir, "output directory (default runs/<task>/seed<seed>)");
   std::string lambda;
   app.add_option("--lambda", lambda,
-                 "Eq. 7 lambda (= --set lambda=L): 0 plain TD-MPC2 (default), -1 the task's value");
+                 "Eq. 7 lambda (= --set learner.lambda=L): -1 the task's (default), 0 plain "
+                 "TD-MPC2");
   app.add_flag("--resume", resume, "continue from the checkpoint in the work directory");
   app.add_flag("--list", list, "list the task ids and exit");
   return common::RunProcess("flam-train-local", argc, argv, app, flags, [&]() -> int {
@@ -57,12 +44,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::vector<std::string> overrides = flags.AllOverrides();
-    if (!task.empty()) overrides.push_back("task=" + task);
-    if (!device.empty()) overrides.push_back("device=" + device);
-    if (threads >= 0) overrides.push_back("threads=" + std::to_string(threads));
-    if (!work_dir.empty()) overrides.push_back("work_dir=" + work_dir);
-    if (!lambda.empty()) overrides.push_back("lambda=" + lambda);
-    Config full;
+    if (!task.empty()) overrides.push_back("run.task=" + task);
+    if (!device.empty()) overrides.push_back("learner.device=" + device);
+    if (threads >= 0) overrides.push_back("learner.threads=" + std::to_string(threads));
+    if (!work_dir.empty()) overrides.push_back("learner.work_dir=" + work_dir);
+    if (!lambda.empty()) overrides.push_back("learner.lambda=" + lambda);
+    learner::TrainLocalFile full;
     common::LoadConfig(full, flags.config_path, overrides);
     if (flags.print_config) {
       std::cout << common::DumpConfig(full, /*with_help=*/true);
@@ -74,7 +61,7 @@ int main(int argc, char** argv) {
         learner::ConfigureRuntime(cfg.agent.threads, cfg.agent.blas_threads);
     sim::EnvOptions options;
     options.assets_dir = assets;
-    learner::SimEnvAdapter env(sim::MakeEnv(cfg.task, options));
+    learner::SimEnvAdapter env(sim::MakeEnv(cfg.run.task, options));
     learner::Trainer trainer(cfg, env);
     std::unique_ptr<learner::EvalVideo> video;
     if (full.video.video_every > 0) {
@@ -82,15 +69,18 @@ int main(int argc, char** argv) {
       trainer.set_eval_observer(video.get());
     }
     std::unique_ptr<learner::FlamEpisodeLabeler> labeler;
-    if (full.flam.lambda == 0 && full.flam.stab_metrics && env.pose_dim() <= 0) {
+    learner::FlamRewardSettings flam = full.flam;
+    flam.lambda = learner::EffectiveLambda(flam.lambda, cfg.run.task);
+    if (flam.lambda == 0 && flam.stab_metrics && env.pose_dim() <= 0) {
       // Measuring R_S needs a robot; plain TD-MPC2 on another task (the cart-pole anchor) runs on.
-      spdlog::info("{} has no robot pose: R_S is not measured", cfg.task);
-    } else if (full.flam.lambda != 0 || full.flam.stab_metrics) {
-      labeler = std::make_unique<learner::FlamEpisodeLabeler>(full.flam, cfg.task, cfg.seed);
+      spdlog::info("{} has no robot pose: R_S is not measured", cfg.run.task);
+    } else if (flam.lambda != 0 || flam.stab_metrics) {
+      labeler = std::make_unique<learner::FlamEpisodeLabeler>(flam, cfg.run.task,
+                                                              cfg.run.segment_steps, cfg.run.seed);
       trainer.set_labeler(labeler.get());
       const auto& p = labeler->params();
       spdlog::info("FLAM: R = R_T + {} * {} / {} * R_S, segments of {} steps, prior {}", p.lambda,
-                   p.q, p.max_episode_length, full.flam.segment_steps, labeler->prior_version());
+                   p.q, p.max_episode_length, cfg.run.segment_steps, labeler->prior_version());
       if (p.lambda == 0) spdlog::info("plain TD-MPC2 (lambda 0): R_S is logged, not trained on");
     } else {
       spdlog::info("plain TD-MPC2 (lambda 0): trained on the task reward");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "common/flam_reward.h"
 #include "common/run_config.h"
 #include "idl/transport/transport.h"
 #include "learner/tdmpc2/config.h"
@@ -33,8 +34,8 @@ struct LearnerSettings {
   int keep_checkpoints = 2;
   int checkpoint_retries = 3;  // consecutive failed periodic checkpoints before the learner stops
   bool linger = false;         // after the budget: keep the final weights published until stopped
-  double lambda = -1;          // < 0: train on the reward service's R; else Eq. 7 with this
-  int obs_dim = 0;             // 0: from the task registry (needs the sim library)
+  double lambda = common::kTaskLambda;  // < 0: the reward service's R (the task's lambda)
+  int obs_dim = 0;                      // 0: from the task registry (needs the sim library)
   int action_dim = 0;
   int episode_length = 0;
   std::string run_dir;  // --run-dir; "": runs/<run>/learner
@@ -50,8 +51,8 @@ struct LearnerSettings {
 
   // The learner's default TD-MPC2 settings (the main job's): the reference's 1M size at about half
   // its widths (2 encoder layers, encoder 128 / MLPs 256 / latent 64 / 2 Q heads against 256 /
-  // 384 / 128 / 2, TDMPC2.md §1), batches of 128 (reference 256), one torch thread (the actors and
-  // the reward service share the cores); everything else as the reference. The widths are
+  // 384 / 128 / 2, docs/tdmpc2.md §7), batches of 128 (reference 256), one torch thread (the actors
+  // and the reward service share the cores); everything else as the reference. The widths are
   // defaults of model_size "custom" only: LoadLearnerConfig drops them when the run file or an
   // override picks a preset (model_size: "5"), so that the preset's widths apply.
   static TdMpc2Config MainJobAgent() {
@@ -99,9 +100,7 @@ struct LearnerSettings {
             "failed periodic checkpoints in a row that are retried (the previous checkpoint is "
             "kept) before the learner stops with an error (0: stop at the first)",
             Range<int>{0, 1'000'000});
-    v.Field("lambda", lambda,
-            "Eq. 7 lambda to recombine R = R_T + lambda q/l_e R_S (< 0: the reward service's R)",
-            Range<double>{-1, 100});
+    common::VisitLambda(v, lambda);
     v.Field("obs_dim", obs_dim, "observation size (0: from the task registry)",
             Range<int>{0, static_cast<int>(msg::kMaxObsDim)});
     v.Field("action_dim", action_dim, "action size (0: from the task registry)",
@@ -134,7 +133,7 @@ struct LearnerProcessConfig {
     v.Section("run", run);
     v.Section("transport", transport);
     v.Section("learner", learner);
-    for (const char* other : {"actor", "reward", "launch"}) v.Ignore(other);
+    common::IgnoreOtherSections(v, {"run", "transport", "learner"});
   }
 };
 

@@ -128,6 +128,9 @@ bool RunLog::WriteCurve() const {
   loss.series = {total};
   try {
     common::SavePng(figure, curve_path_, kCurveWidth, kCurveHeight);
+  } catch (const common::PlotUnavailable& e) {
+    common::WarnOnce("learner.plot", e.what());  // log.csv holds the same numbers
+    return false;
   } catch (const std::exception& e) {
     spdlog::warn("learning curve not written: {}", e.what());
     return false;

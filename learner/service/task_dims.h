@@ -1,7 +1,7 @@
 // The sizes the learner needs before any data arrives: observation and action dims (the network
 // shapes) and the episode length (discount heuristic, seed_steps). Explicit learner.obs_dim /
-// action_dim / episode_length win; the rest come from the task registry (actors/sim), which the
-// learner links when the simulation library is built (FLAM_WITH_SIM).
+// action_dim / episode_length win; the rest come from the task catalogue (tasks/catalogue.h), so
+// the learner needs no simulator.
 #pragma once
 
 #include <string>
@@ -16,8 +16,8 @@ struct TaskDims {
   int episode_length = 0;
 };
 
-// Throws common::ConfigError naming the missing keys when a size is 0 and this build has no task
-// registry, and sim::EnvError (a std::runtime_error) for an unknown task id.
+// Throws common::ConfigError naming the missing keys when a size is 0 and the task is not
+// catalogued.
 TaskDims ResolveTaskDims(const LearnerSettings& settings, const std::string& task);
 
 }  // namespace flam::learner

@@ -1,4 +1,4 @@
-// When the learner may update: the reference's schedule (TDMPC2.md §2, trainer/online_trainer.py)
+// When the learner may update: the reference's schedule (docs/tdmpc2.md §5, online_trainer.py)
 // carried over to a stream of ingested env steps. No update while the first seed_steps env steps
 // (random actions) arrive; once they are in, a burst of seed_steps updates; after that
 // update_ratio updates per ingested env step (the paper's step d: 1). A learner that has done

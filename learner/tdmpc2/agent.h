@@ -1,9 +1,9 @@
 // The TD-MPC2 learning agent: world model + target Qs + both optimisers + running scale + planner.
 // Plain-C++ facade (the implementation is in agent.cc, the only place it meets torch).
 //
-// Update order and losses: TDMPC2.md §2 (tdmpc2.py::_update, update_pi). Planning: §3. Savings that
-// keep the math identical (TdMpc2Config::eval_sampled_q_only, share_first_layer) are on by default;
-// encode_once is off (measured slower).
+// Update order and losses: docs/tdmpc2.md §4 (tdmpc2.py::_update, update_pi). Planning: §6 there.
+// Savings that keep the math identical (TdMpc2Config::eval_sampled_q_only, share_first_layer; §9
+// there) are on by default; encode_once is off (measured slower).
 //
 // Randomness: one torch generator (seeded from `seed`) draws, in the reference's order, policy
 // noise, Q-head picks and planner noise; std::mt19937_64 draws replay samples. Dropout masks are
@@ -62,7 +62,7 @@ struct CheckpointExtras {
 class Agent {
  public:
   // Throws common::ConfigError for inconsistent settings and std::invalid_argument for an
-  // unusable device. Weights are initialised as the reference does (TDMPC2.md §1 "Init").
+  // unusable device. Weights are initialised as the reference does (docs/tdmpc2.md §1).
   Agent(const TdMpc2Config& cfg, const EnvDims& env, uint64_t seed);
   ~Agent();
   Agent(const Agent&) = delete;

@@ -8,7 +8,7 @@ namespace {
 
 using common::ConfigError;
 
-// common/__init__.py::MODEL_SIZE of nicklashansen/tdmpc2 (TDMPC2.md §1 "Model sizes").
+// common/__init__.py::MODEL_SIZE of nicklashansen/tdmpc2 (docs/tdmpc2.md §2).
 constexpr std::array<ModelSizePreset, 5> kModelSizes = {{
     {"1", 256, 384, 128, 2, 2},
     {"5", 256, 512, 512, 2, 5},

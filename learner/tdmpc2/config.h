@@ -1,5 +1,5 @@
 // TD-MPC2 settings: one flat struct whose keys are the official config.yaml's names
-// (nicklashansen/tdmpc2, ../shared/reference/TDMPC2.md §1-3), plus the few keys this
+// (nicklashansen/tdmpc2; docs/tdmpc2.md §1-§7), plus the few keys this
 // implementation adds (savings switches, device and threads). Plain C++: no torch here.
 #pragma once
 
@@ -12,7 +12,8 @@
 
 namespace flam::learner {
 
-// Network settings no size preset changes (TDMPC2.md §1): part of the config and of ModelDims.
+// Network settings no size preset changes (docs/tdmpc2.md §1, §3): part of the config and of
+// ModelDims.
 struct HeadSettings {
   int simnorm_dim = 8;
   int num_bins = 101;
@@ -25,7 +26,7 @@ struct HeadSettings {
   friend bool operator==(const HeadSettings&, const HeadSettings&) = default;
 };
 
-// MPPI settings used as given (TDMPC2.md §3): part of the config and of PlannerSettings.
+// MPPI settings used as given (docs/tdmpc2.md §6): part of the config and of PlannerSettings.
 struct MppiSettings {
   bool mpc = true;
   int num_samples = 512;
@@ -34,14 +35,15 @@ struct MppiSettings {
   double min_std = 0.05;
   double max_std = 2.0;
   double temperature = 0.5;
-  // Savings that keep the math identical (TDMPC2.md §6 "Cheap exact savings").
+  // Savings that keep the math identical (docs/tdmpc2.md §9).
   bool eval_sampled_q_only = true;  // evaluate only the 2 randomly chosen Q heads
   bool share_first_layer = true;    // planning: W_z z at t=0 is computed once for all samples
   friend bool operator==(const MppiSettings&, const MppiSettings&) = default;
 };
 
 struct TdMpc2Config : HeadSettings, MppiSettings {
-  // Architecture (TDMPC2.md §1). Dims left at 0 come from model_size; a non-zero value overrides.
+  // Architecture (docs/tdmpc2.md §1-§2). Dims left at 0 come from model_size; a non-zero value
+  // overrides.
   std::string model_size = "5";
   int num_enc_layers = 0;
   int enc_dim = 0;
@@ -49,7 +51,7 @@ struct TdMpc2Config : HeadSettings, MppiSettings {
   int latent_dim = 0;
   int num_q = 0;
 
-  // Update (TDMPC2.md §2).
+  // Update (docs/tdmpc2.md §4).
   int batch_size = 256;
   int horizon = 3;
   double rho = 0.5;
@@ -71,7 +73,7 @@ struct TdMpc2Config : HeadSettings, MppiSettings {
   double discount_max = 0.995;
   double discount = 0.0;  // 0: the heuristic from the episode length; else this value
 
-  // Planning (TDMPC2.md §3); the other MPPI keys are in MppiSettings.
+  // Planning (docs/tdmpc2.md §6); the other MPPI keys are in MppiSettings.
   int iterations = 6;  // +2 when action_dim >= 20, as the reference does
 
   // Update: one encoder pass over obs[0..H] with grad instead of obs[1..H] without + obs[0] with
@@ -178,17 +180,19 @@ struct ModelDims : HeadSettings {
   int latent_dim = 0;
   int num_q = 0;
 
-  // Encoder hidden widths: max(num_enc_layers - 1, 1) x enc_dim (TDMPC2.md §1).
+  // Encoder hidden widths: max(num_enc_layers - 1, 1) x enc_dim (docs/tdmpc2.md §1).
   std::vector<int> EncoderHidden() const;
   double BinSize() const { return (vmax - vmin) / (num_bins - 1); }
   friend bool operator==(const ModelDims&, const ModelDims&) = default;
 };
 
-// What the MPPI planner needs besides the weights (TDMPC2.md §3).
+// What the MPPI planner needs besides the weights (docs/tdmpc2.md §6).
+// Resolved from a TdMpc2Config by ResolvePlannerSettings (or read from an exported policy): the
+// config owns every default, so the resolved fields start at 0.
 struct PlannerSettings : MppiSettings {
-  int horizon = 3;
-  int iterations = 6;  // already including the +2 for large action spaces
-  double discount = 0.99;
+  int horizon = 0;      // TdMpc2Config::horizon
+  int iterations = 0;   // TdMpc2Config::iterations, +2 for large action spaces
+  double discount = 0;  // from the episode length (DiscountFor)
   friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
 

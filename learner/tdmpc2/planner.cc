@@ -268,8 +268,7 @@ void CopyAction(const torch::Tensor& action, std::span<float> out) {
   std::memcpy(out.data(), cpu.data_ptr<float>(), out.size() * sizeof(float));
 }
 
-// --- ActingPolicy
-// ---------------------------------------------------------------------------------
+// --- ActingPolicy --------------------------------------------------------------------------------
 
 struct ActingPolicy::Impl {
   Impl(const ExportedPolicy& weights, uint64_t seed)

@@ -1,5 +1,6 @@
-// MPPI planning in the latent space of a TD-MPC2 world model (TDMPC2.md §3, tdmpc2.py::_plan).
-// INTERNAL (includes torch): used by agent.cc and policy.cc.
+// MPPI planning in the latent space of a TD-MPC2 world model (docs/tdmpc2.md §6, tdmpc2.py::_plan).
+// INTERNAL (includes torch): used by agent.cc and planner.cc, which also implements the plain-C++
+// ActingPolicy of policy.h.
 #pragma once
 
 #include <torch/torch.h>

@@ -2,8 +2,8 @@
 // episode, uniform over valid start transitions; bounded capacity with FIFO eviction of whole
 // episodes; episodes arrive piece by piece (segments) from any thread. Plain C++.
 //
-// Storage follows the reference (common/buffer.py, TDMPC2.md §2): an episode of T transitions is
-// T+1 entries; entry 0 holds obs_0, entry t holds (obs_t, a_{t-1}, r_{t-1}, terminated_{t-1}).
+// Storage follows the reference (common/buffer.py, docs/tdmpc2.md §5): an episode of T transitions
+// is T+1 entries; entry 0 holds obs_0, entry t holds (obs_t, a_{t-1}, r_{t-1}, terminated_{t-1}).
 // `capacity` counts entries, as torchrl's LazyTensorStorage does.
 //
 // Differences from the reference, on purpose:

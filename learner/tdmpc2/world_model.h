@@ -1,4 +1,4 @@
-// TD-MPC2 world model in libtorch (../shared/reference/TDMPC2.md §1). INTERNAL: this header pulls
+// TD-MPC2 world model in libtorch (docs/tdmpc2.md §1-§3). INTERNAL: this header pulls
 // in <torch/torch.h>; only the learner's own torch translation units and its tests include it.
 // Other components use the plain-C++ facades agent.h and policy.h.
 #pragma once
@@ -184,8 +184,7 @@ class RunningScale {
   torch::Tensor value_;  // shape {1}
 };
 
-// --- Q ensemble helpers
-// ---------------------------------------------------------------------------
+// --- Q ensemble helpers --------------------------------------------------------------------------
 
 enum class QReduce { kMin, kAvg };
 

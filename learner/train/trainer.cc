@@ -106,17 +106,17 @@ void Trainer::AppendPose() {
 }
 
 Trainer::Trainer(const TrainLocalConfig& cfg, Env& env)
-    : cfg_(cfg), env_(env), action_rng_(common::DeriveSeed(cfg.seed, {kStreamActions})) {
-  work_dir_ = cfg.work_dir.empty()
-                  ? std::filesystem::path("runs") / cfg.task / ("seed" + std::to_string(cfg.seed))
-                  : std::filesystem::path(cfg.work_dir);
+    : cfg_(cfg), env_(env), action_rng_(common::DeriveSeed(cfg.run.seed, {kStreamActions})) {
+  work_dir_ = cfg.work_dir.empty() ? std::filesystem::path("runs") / cfg.run.task /
+                                         ("seed" + std::to_string(cfg.run.seed))
+                                   : std::filesystem::path(cfg.work_dir);
   std::filesystem::create_directories(work_dir_);
   const int t_max = env.max_episode_steps();
   if (t_max < 1) throw std::invalid_argument("env '" + env.name() + "' has no episode length");
   // online_trainer / envs: seed_steps = max(1000, 5 * episode_length).
   seed_steps_ = cfg.seed_steps > 0 ? cfg.seed_steps : std::max<int64_t>(1000, 5 * int64_t{t_max});
   agent_ = std::make_unique<Agent>(cfg.agent, EnvDims{env.obs_dim(), env.action_dim(), t_max},
-                                   common::DeriveSeed(cfg.seed, {kStreamAgent}));
+                                   common::DeriveSeed(cfg.run.seed, {kStreamAgent}));
   // The reference caps the capacity at min(buffer_size, steps); here memory is only touched as
   // episodes arrive, and a fixed capacity keeps a resumed run with more steps identical.
   buffer_ = std::make_unique<ReplayBuffer>(
@@ -177,7 +177,7 @@ void Trainer::Checkpoint() {
                  {"obs_dim", env_.obs_dim()},
                  {"action_dim", env_.action_dim()},
                  {"elapsed_ms", static_cast<int64_t>(logs_->Elapsed() * 1000)}};
-  ex.text = {{"action_rng", RngText(action_rng_)}, {"task", cfg_.task}};
+  ex.text = {{"action_rng", RngText(action_rng_)}, {"task", cfg_.run.task}};
   if (cfg_.save_buffer) buffer_->Save(work_dir_ / "buffer.bin");
   agent_->SaveCheckpoint(work_dir_ / "checkpoint.pt", ex);
   spdlog::info("checkpoint at step {} in {}", step_, work_dir_.string());
@@ -190,8 +190,8 @@ EvalRecord Trainer::Evaluate() {
   std::vector<float> action(env_.action_dim());
   for (int i = 0; i < cfg_.eval_episodes; ++i) {
     env_.Reset(
-        common::DeriveSeed(cfg_.seed, {kStreamEvalEpisode, static_cast<uint64_t>(eval_round_),
-                                       static_cast<uint64_t>(i)}),
+        common::DeriveSeed(cfg_.run.seed, {kStreamEvalEpisode, static_cast<uint64_t>(eval_round_),
+                                           static_cast<uint64_t>(i)}),
         obs);
     const bool watched =
         i == 0 && eval_observer_ != nullptr && eval_observer_->BeginEpisode(eval_round_, step_);
@@ -307,7 +307,7 @@ TrainResult Trainer::Run() {
       if (!skip_boundary) EpisodeBoundary();
       skip_boundary = false;
       env_.Reset(
-          common::DeriveSeed(cfg_.seed, {kStreamTrainEpisode, static_cast<uint64_t>(episode_)}),
+          common::DeriveSeed(cfg_.run.seed, {kStreamTrainEpisode, static_cast<uint64_t>(episode_)}),
           obs);
       ep_obs_.assign(obs.begin(), obs.end());
       ep_pose_.clear();

@@ -13,32 +13,35 @@
 #include <vector>
 
 #include "common/metrics.h"
+#include "common/run_config.h"
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/config.h"
 #include "learner/train/env.h"
 
 namespace flam::learner {
 
-// Every key of the reference's config.yaml that matters here, flat, plus the trainer's own.
+// flam-train-local's training settings: the run's task and seed (the run file's `run` section,
+// common/run_config.h), and the `learner` section's keys: every key of the reference's config.yaml
+// that matters here (learner/tdmpc2/config.h) plus the trainer's own, under the same names as
+// flam-learner's (learner/service/learner_config.h).
 struct TrainLocalConfig {
+  common::RunSection run;  // run.task, run.seed
   TdMpc2Config agent;
-  std::string task = "h1-walk-v0";
   int64_t steps = 10'000'000;
   int64_t seed_steps = 0;  // 0: max(1000, 5 * episode length), as the reference
   int64_t eval_freq = 50'000;
   int eval_episodes = 10;
   int64_t buffer_size = 1'000'000;
-  uint64_t seed = 1;
   std::string work_dir;           // "": runs/<task>/seed<seed>
   int64_t checkpoint_freq = 0;    // env steps between checkpoints (0: only at the end)
   bool save_buffer = true;        // write the replay buffer beside each checkpoint
   double progress_interval = 10;  // seconds between progress lines
 
+  // The `learner` section's keys (the run section is visited by the file's owner).
   template <class V>
   void Visit(V& v) {
     using common::Range;
     agent.Visit(v);
-    v.Field("task", task, "task id (flam-train-local --list shows them)");
     v.Field("steps", steps, "env steps to train", Range<int64_t>{1, int64_t{1} << 40});
     v.Field("seed_steps", seed_steps, "random-action steps (0: max(1000, 5 * episode length))",
             Range<int64_t>{0, int64_t{1} << 40});
@@ -47,7 +50,6 @@ struct TrainLocalConfig {
     v.Field("eval_episodes", eval_episodes, "episodes per evaluation", Range<int>{0, 100000});
     v.Field("buffer_size", buffer_size, "replay capacity in entries",
             Range<int64_t>{16, int64_t{1} << 34});
-    v.Field("seed", seed, "run seed (every random stream derives from it)");
     v.Field("work_dir", work_dir, "output directory (CSV logs, checkpoint, buffer)");
     v.Field("checkpoint_freq", checkpoint_freq, "env steps between checkpoints (0: at the end)",
             Range<int64_t>{0, int64_t{1} << 40});

@@ -83,9 +83,10 @@ int main(int argc, char** argv) {
                       : std::filesystem::path(out);
       const auto result = flam::reward::ScoreFile(input, prefix, labeler, config.run.seed);
       spdlog::info(
-          "{}: {} transitions, R_S > 0 on {:.1f}% of them (prior {}, {} distance); wrote {} and {}",
+          "{}: {} transitions, R_S > 0 on {:.1f}% of them (prior {}, {} distance); wrote {}{}",
           score, result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
-          config.reward.equations.distance, result.csv.string(), result.png.string());
+          config.reward.equations.distance, result.csv.string(),
+          result.png.empty() ? "" : " and " + result.png.string());
 #if FLAM_REWARD_WITH_VIEW
       if (render) {
         const auto view = flam::reward::WriteRewardView(

@@ -9,7 +9,7 @@
 
 namespace flam::reward {
 
-inline constexpr double kControlRateHz = 50.0;  // HUMANOID_BENCH.md §0: 0.002 s x 10
+inline constexpr double kControlRateHz = 50.0;  // docs/humanoid_bench.md §1: 0.002 s x 10
 
 struct Clip {
   std::string name;   // e.g. "iclone_cmu/002_01"

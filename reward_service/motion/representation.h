@@ -5,8 +5,8 @@
 //   [2, 134)   world rotation of each of the 22 joints in 6-D (first two columns of R, column 0
 //              then column 1; Zhou et al. 2019), canonical frame
 //   [134, 200) position of each joint (m): x, y relative to the pelvis of the same frame, z
-//   absolute
-//              (height above the floor), canonical axes; as RoHM's local_positions (§1.2)
+//              absolute (height above the floor), canonical axes; as RoHM's local_positions
+//              (docs/motion_prior.md §2)
 // Velocities are not stored: the prior sees whole windows and infers them.
 #pragma once
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "common/statistics.h"
 #include "reward_service/motion/asf_amc.h"
 #include "reward_service/motion/bvh.h"
 
@@ -11,7 +12,7 @@ namespace flam::reward {
 
 namespace {
 
-// One row per SMPL-X joint in kJointNames order. MOTION_PRIOR.md §4.4 gives the cgspeed table;
+// One row per SMPL-X joint in kJointNames order. docs/motion_prior.md §5 gives the cgspeed table;
 // the ASF bones are the same CMU skeleton (cgspeed was converted from it); CC_Base is Reallusion's.
 // clang-format off
 const RigTable kCgspeed{"cgspeed", 0.056444, true, 0.0, {{
@@ -155,13 +156,6 @@ void SolveRotations(const Skeleton& sk, const std::array<Vec3, kNumJoints>& p,
   }
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
-
 }  // namespace
 
 const std::vector<RigTable>& KnownRigs() {
@@ -236,7 +230,7 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
     legs.push_back(Norm(p[kLeftKnee] - p[kLeftHip]) + Norm(p[kLeftAnkle] - p[kLeftKnee]) +
                    Norm(p[kRightKnee] - p[kRightHip]) + Norm(p[kRightAnkle] - p[kRightKnee]));
   }
-  const double src_leg = Percentile(legs, 0.5);
+  const double src_leg = common::Median(legs);
   const double our_leg = 2 * (skeleton.BoneLength(kLeftKnee) + skeleton.BoneLength(kLeftAnkle));
   if (!(src_leg > 1e-3)) throw MocapError(motion.source + ": degenerate legs (zero length)");
   const double root_scale = our_leg / src_leg;
@@ -272,7 +266,7 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
                                s.position[kLeftFoot].z - rest[kLeftFoot].z,
                                s.position[kRightFoot].z - rest[kRightFoot].z}));
   }
-  const double floor = Percentile(lowest, 0.05);
+  const double floor = common::Percentile(lowest, 0.05);
   for (auto& fr : clip.frames) fr.root.z -= floor;
   return clip;
 }

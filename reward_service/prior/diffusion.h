@@ -1,4 +1,5 @@
-// Cosine noise schedule (Nichol & Dhariwal 2021, s = 0.008, beta clipped at 0.999, as RoHM §1.7)
+// Cosine noise schedule (Nichol & Dhariwal 2021, s = 0.008, beta clipped at 0.999, as RoHM's;
+// docs/motion_prior.md §2)
 // and the DDIM step list used at inference (Song et al. 2021, eta = 0, x0-parameterised).
 #pragma once
 

@@ -41,8 +41,8 @@ struct PriorOptions {
   }
 };
 
-// Sets libtorch's intra-op threads for this process (1 on shared CPUs: MOTION_PRIOR.md §1.9 saw a
-// 6 ms per-op OpenMP overhead at 2 threads).
+// Sets libtorch's intra-op threads for this process (1 on shared CPUs: docs/motion_prior.md §6,
+// a 6 ms per-op OpenMP overhead at 2 threads).
 void SetTorchThreads(int threads);
 
 // The default model file shipped with the project, relative to the repository root.

@@ -21,7 +21,7 @@ namespace flam::reward {
 
 using RobotPose = std::array<float, msg::kRobotPoseDim>;
 
-// The Humanoid-Bench H1 keyframe (HUMANOID_BENCH.md §3.5, the stand scene's qpos0): base
+// The Humanoid-Bench H1 keyframe (docs/humanoid_bench.md §8, the stand scene's qpos0): base
 // (0, 0, 0.98) upright, hip pitch -0.4, knee 0.8, ankle -0.4, every other joint 0 (arms hanging,
 // forearms forward).
 RobotPose H1Keyframe();

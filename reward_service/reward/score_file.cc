@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/csv.h"
+#include "common/log.h"
 #include "common/plot.h"
 #include "common/segment_file.h"
 #include "reward_service/motion/retarget.h"
@@ -84,7 +85,12 @@ ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem:
   p.y_range.min = 0;
   p.series = {fs, rs};
   p.ref_lines.push_back({.label = "t_s", .y = labeler.config().similarity_threshold});
-  common::SavePng(fig, out.png, 1000, 500);
+  try {
+    common::SavePng(fig, out.png, 1000, 500);
+  } catch (const common::PlotUnavailable& e) {
+    spdlog::warn("{}", e.what());  // the CSV holds the same numbers
+    out.png.clear();
+  }
   return out;
 }
 

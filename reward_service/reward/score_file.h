@@ -15,7 +15,8 @@
 namespace flam::reward {
 
 struct ScoreOutput {
-  std::filesystem::path csv, png;
+  std::filesystem::path csv;
+  std::filesystem::path png;       // empty when no PNG could be drawn (no matplotlib)
   std::vector<FrameScore> scores;  // one per transition, episodes in file order
   std::vector<uint64_t> episode;   // per transition: its episode id
   std::vector<size_t> step;        // per transition: the step of the state it reached
@@ -24,8 +25,9 @@ struct ScoreOutput {
 };
 
 // Scores `input`, writing `<out_prefix>.csv` (episode, step, time_s, similar_joints, f_s, r_s; one
-// row per transition, `step` the state it reached) and `<out_prefix>.png`. `segment_steps` is l_s,
-// `run_seed` the run's seed. Throws on unreadable input.
+// row per transition, `step` the state it reached) and `<out_prefix>.png` (drawn with matplotlib,
+// common/plot.h; without it a warning and no PNG). `segment_steps` is l_s, `run_seed` the run's
+// seed. Throws on unreadable input.
 ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem::path& out_prefix,
                       SegmentLabeler& labeler, uint64_t run_seed, int segment_steps = 145);
 

@@ -3,31 +3,15 @@
 #include <algorithm>
 
 #include "reward_service/mapping/human_to_robot.h"
+#include "tasks/catalogue.h"
 
 namespace flam::reward {
 
-std::string TaskName(std::string_view id) {
-  const size_t first = id.find('-');
-  if (first == std::string_view::npos) return std::string(id);
-  const size_t last = id.rfind('-');
-  if (last == first) return std::string(id.substr(first + 1));
-  return std::string(id.substr(first + 1, last - first - 1));
-}
-
-bool LookupTask(const RewardConfig& c, std::string_view task_id, TaskRewardParams& out) {
-  const std::string name = TaskName(task_id);
-  auto has = [&](const std::vector<std::string>& v) {
-    return std::find(v.begin(), v.end(), name) != v.end();
-  };
-  if (has(c.locomotion_tasks)) {
-    out.q = c.q_locomotion;
-  } else if (has(c.manipulation_tasks)) {
-    out.q = c.q_manipulation;
-  } else {
-    return false;
-  }
-  out.lambda = has(c.reduced_lambda_tasks) ? c.lambda_reduced : c.lambda_default;
-  out.max_episode_length = c.max_episode_length;
+bool LookupTask(std::string_view task_id, TaskRewardParams& out) {
+  const tasks::TaskEntry* e = tasks::TryFindTask(task_id);
+  if (e == nullptr || e->def->q == 0) return false;
+  out.lambda = e->def->lambda;
+  out.q = e->def->q;
   return true;
 }
 

@@ -1,6 +1,6 @@
-// The stabilizing reward (paper Eqs. 3-5) and the Eq. 7 constants per task, with every constant in
-// config (paper Table I defaults). Two ways to compare a frame with its reconstruction (Eq. 4's
-// "joint pose"), chosen by `distance` (docs/reward.md, "Distances"):
+// The stabilizing reward (paper Eqs. 3-5) with its constants in config (paper Table I defaults),
+// and Eq. 7 with each task's constants from the task catalogue. Two ways to compare a frame with
+// its reconstruction (Eq. 4's "joint pose"), chosen by `distance` (docs/reward.md, "Distances"):
 //
 //  - world_pose (the default): the 12 joints of the human skeleton that move independently in the
 //    robot's domain (pelvis, spine1, hips, knees, ankles, shoulders, elbows; the others copy
@@ -43,21 +43,6 @@ struct RewardConfig {
   double similarity_threshold = 1.5;    // t_s = N_bar * r_j, Eq. 5 (Table I)
   double rotation_weight = 1.0;         // world_pose: weight of the 6-D rotation term
   double position_unit_m = 0.5;         // world_pose: positions are measured in this many metres
-  double lambda_default = 1.0;          // Eq. 7 lambda for most tasks (paper §IV-A)
-  double lambda_reduced = 0.5;          // Eq. 7 lambda for tasks needing less stability
-  std::vector<std::string> reduced_lambda_tasks = {"crawl", "sit_simple", "sit_hard"};
-  double q_locomotion = 750;  // Eq. 7 expected return q (paper §IV-A)
-  double q_manipulation = 350;
-  double max_episode_length = common::kEq7EpisodeLength;  // Eq. 7 l_e
-  std::vector<std::string> locomotion_tasks = {
-      "stand",        "walk",  "run",        "reach",    "hurdle",
-      "crawl",        "maze",  "sit_simple", "sit_hard", "balance_simple",
-      "balance_hard", "stair", "slide",      "pole"};
-  std::vector<std::string> manipulation_tasks = {
-      "push",   "cabinet",      "highbar_simple",   "highbar_hard",   "door",
-      "truck",  "cube",         "bookshelf_simple", "bookshelf_hard", "basketball",
-      "window", "spoon",        "kitchen",          "package",        "powerlift",
-      "room",   "insert_small", "insert_normal"};
 
   template <class V>
   void Visit(V& v) {
@@ -80,17 +65,6 @@ struct RewardConfig {
     v.Field("position_unit_m", position_unit_m,
             "world_pose: length unit of the position difference (m)",
             common::Range<double>{1e-3, 100});
-    v.Field("lambda_default", lambda_default, "Eq. 7 lambda", common::Range<double>{0, 10});
-    v.Field("lambda_reduced", lambda_reduced, "Eq. 7 lambda of reduced_lambda_tasks",
-            common::Range<double>{0, 10});
-    v.Field("reduced_lambda_tasks", reduced_lambda_tasks, "tasks that get lambda_reduced");
-    v.Field("q_locomotion", q_locomotion, "Eq. 7 q of locomotion tasks",
-            common::Range<double>{0, 1e6});
-    v.Field("q_manipulation", q_manipulation, "Eq. 7 q of manipulation tasks",
-            common::Range<double>{0, 1e6});
-    v.Field("max_episode_length", max_episode_length, "Eq. 7 l_e", common::Range<double>{1, 1e7});
-    v.Field("locomotion_tasks", locomotion_tasks, "task names scored with q_locomotion");
-    v.Field("manipulation_tasks", manipulation_tasks, "task names scored with q_manipulation");
   }
 };
 
@@ -101,12 +75,9 @@ struct TaskRewardParams {
   double max_episode_length = common::kEq7EpisodeLength;
 };
 
-// The task name inside a task id: "h1hand-sit_simple-v0" -> "sit_simple"; an id without dashes is
-// returned as it is.
-std::string TaskName(std::string_view task_id);
-
-// Eq. 7 constants for `task_id`; false when the task is in neither task list.
-bool LookupTask(const RewardConfig& config, std::string_view task_id, TaskRewardParams& out);
+// Eq. 7 constants of `task_id`, from the task catalogue (tasks/catalogue.h); false for an id that
+// is not catalogued or a task without a stabilizing reward (cart-pole).
+bool LookupTask(std::string_view task_id, TaskRewardParams& out);
 
 // The distance a config names; throws common::ConfigError for official_quirks with world_pose.
 Distance ParseDistance(const RewardConfig& c);

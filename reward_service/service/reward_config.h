@@ -19,7 +19,7 @@ namespace flam::reward {
 inline constexpr int kServiceSampleSteps = 4;
 
 // The `reward` section of the run file: the prior, the Eq. 3-7 constants (flat:
-// reward.lambda_default, reward.joint_threshold, ...) and the service's own settings.
+// reward.joint_threshold, reward.distance, ...) and the service's own settings.
 struct RewardSection {
   PriorOptions prior = [] {
     PriorOptions p;
@@ -71,7 +71,7 @@ struct OfflineRewardConfig {
   void Visit(V& v) {
     v.Section("run", run);
     v.Section("reward", reward);
-    for (const char* other : {"transport", "actor", "learner", "launch"}) v.Ignore(other);
+    common::IgnoreOtherSections(v, {"run", "reward"});
   }
 };
 

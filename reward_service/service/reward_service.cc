@@ -2,15 +2,15 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <limits>
 #include <mutex>
 #include <thread>
 
+#include "common/bounded_queue.h"
 #include "common/log.h"
 #include "common/metrics.h"
 #include "common/shutdown.h"
+#include "idl/labelled_segment.h"
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "reward_service/reward/segment_labeler.h"
@@ -48,88 +48,20 @@ int64_t SteadyNs() {
       .count();
 }
 
-// Batches waiting for one worker, at most `capacity`. Closed at shutdown; the worker drains what is
-// queued. Thread-safe.
-class BatchQueue {
- public:
-  explicit BatchQueue(size_t capacity) : capacity_(capacity) {}
-
-  // Appends without waiting (the producer checked HasRoom first; it is the only producer).
-  void Push(std::vector<msg::TrajectorySegment> batch) {
-    {
-      std::lock_guard lock(mu_);
-      q_.push_back(std::move(batch));
-    }
-    cv_.notify_all();
-  }
-  bool Pop(std::vector<msg::TrajectorySegment>& out) {
-    std::unique_lock lock(mu_);
-    cv_.wait(lock, [&] { return !q_.empty() || closed_; });
-    if (q_.empty()) return false;
-    out = std::move(q_.front());
-    q_.pop_front();
-    cv_.notify_all();
-    return true;
-  }
-  // Waits until a batch fits, up to `deadline` or shutdown; true if it fits.
-  bool WaitForRoom(Clock::time_point deadline) {
-    std::unique_lock lock(mu_);
-    cv_.wait_until(lock, deadline,
-                   [&] { return q_.size() < capacity_ || common::ShutdownRequested(); });
-    return q_.size() < capacity_;
-  }
-  void Close() {
-    {
-      std::lock_guard lock(mu_);
-      closed_ = true;
-    }
-    cv_.notify_all();
-  }
-  // Wakes waiters (shutdown callback).
-  void Wake() {
-    std::lock_guard lock(mu_);
-    cv_.notify_all();
-  }
-  size_t Segments() {
-    std::lock_guard lock(mu_);
-    size_t n = 0;
-    for (const auto& b : q_) n += b.size();
-    return n;
-  }
-
- private:
-  const size_t capacity_;
-  std::mutex mu_;
-  std::condition_variable cv_;
-  std::deque<std::vector<msg::TrajectorySegment>> q_;  // guarded by mu_
-  bool closed_ = false;                                // guarded by mu_
-};
+// Batches waiting for one worker (at most reward.queue_batches). Closed at shutdown; the worker
+// drains what is queued.
+using BatchQueue = common::BoundedQueue<std::vector<msg::TrajectorySegment>>;
 
 msg::LabelledSegment MakeLabelled(msg::TrajectorySegment& s, const SegmentLabels& l,
                                   const TaskRewardParams& p, const std::string& version) {
-  msg::LabelledSegment o;
-  o.actor_id(s.actor_id());
-  o.header(s.header());
-  o.segment_send_time_ns(s.header().send_time_ns());
-  o.env_index(s.env_index());
-  o.n_steps(s.n_steps());
-  o.obs_dim(s.obs_dim());
-  o.action_dim(s.action_dim());
-  o.last_in_episode(s.last_in_episode());
-  o.terminated(s.terminated());
-  o.truncated(s.truncated());
-  o.eval(s.eval());
-  o.lambda(static_cast<float>(p.lambda));
-  o.expected_return(static_cast<float>(p.q));
-  o.max_episode_length(static_cast<float>(p.max_episode_length));
-  o.prior_version(version.substr(0, 64));
-  o.obs(std::move(s.obs()));
-  o.action(std::move(s.action()));
-  o.task_reward(s.task_reward());
-  o.stab_reward(l.stab_reward);
-  o.reward(l.reward);
-  o.similar_joints(l.similar_joints);
-  return o;
+  return msg::LabelledFrom(std::move(s),
+                           {.stab_reward = l.stab_reward,
+                            .reward = l.reward,
+                            .similar_joints = l.similar_joints,
+                            .lambda = static_cast<float>(p.lambda),
+                            .expected_return = static_cast<float>(p.q),
+                            .max_episode_length = static_cast<float>(p.max_episode_length),
+                            .prior_version = version});
 }
 
 struct Service {
@@ -214,7 +146,7 @@ Service::Service(const RewardProcessConfig& config, std::shared_ptr<transport::P
 
 void Service::Collect() {
   size_t queued = 0;
-  for (const auto& q : queues) queued += q->Segments();
+  for (const auto& q : queues) queued += q->Sum([](const auto& batch) { return batch.size(); });
   queue_depth.Set(static_cast<double>(queued));
   const int64_t n = frames.load();
   stab_share.Set(n > 0 ? static_cast<double>(rewarded_frames.load()) / static_cast<double>(n)
@@ -282,7 +214,8 @@ void Service::WorkerLoop(int w) {
   std::vector<SegmentRequest> requests;
   std::vector<SegmentLabels> labels;
   std::vector<TaskRewardParams> params;
-  while (queues[static_cast<size_t>(w)]->Pop(batch)) {
+  while (auto popped = queues[static_cast<size_t>(w)]->Pop()) {
+    batch = std::move(*popped);
     try {
       LabelAndPublish(labeler, batch, requests, labels, params);
     } catch (const std::exception& e) {
@@ -304,7 +237,7 @@ void Service::LabelAndPublish(SegmentLabeler& labeler, std::vector<msg::Trajecto
   params.resize(batch.size());
   for (size_t i = 0; i < batch.size(); ++i) {
     const auto& s = batch[i];
-    LookupTask(c.equations, s.header().task_id().to_string(), params[i]);
+    LookupTask(s.header().task_id().to_string(), params[i]);
     SegmentRequest& r = requests.emplace_back();
     r.pose = s.pose();
     r.task_reward = s.task_reward();
@@ -335,7 +268,7 @@ void Service::TakeLoop() {
   TaskRewardParams params;
   const auto fits = [&](Clock::time_point deadline) {
     for (auto& q : queues) {
-      if (!q->WaitForRoom(deadline)) return false;
+      if (!q->WaitForRoom(deadline, [] { return common::ShutdownRequested(); })) return false;
     }
     return true;
   };
@@ -370,9 +303,10 @@ void Service::TakeLoop() {
                                  std::to_string(msg::kRobotPoseDim));
         continue;
       }
-      if (!LookupTask(c.equations, s.header().task_id().to_string(), params)) {
+      if (!LookupTask(s.header().task_id().to_string(), params)) {
         app_rejections.Count(transport::RejectReason::kUnknownTask,
-                             "no lambda/q for task '" + s.header().task_id().to_string() + "'");
+                             "task '" + s.header().task_id().to_string() +
+                                 "' has no Eq. 7 lambda/q in the task catalogue");
         continue;
       }
       batches[(s.actor_id() / shard.count) % queues.size()].push_back(std::move(s));
@@ -416,6 +350,7 @@ int RunRewardService(const RewardProcessConfig& config, int metrics_port,
   });
 
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<size_t>(config.reward.workers));
   for (int w = 0; w < config.reward.workers; ++w) {
     workers.emplace_back([&svc, w] { svc.WorkerLoop(w); });
   }

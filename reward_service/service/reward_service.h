@@ -44,7 +44,7 @@ struct RewardProcessConfig {
     v.Section("run", run);
     v.Section("transport", transport);
     v.Section("reward", reward);
-    for (const char* other : {"actor", "learner", "launch"}) v.Ignore(other);
+    common::IgnoreOtherSections(v, {"run", "transport", "reward"});
   }
 };
 

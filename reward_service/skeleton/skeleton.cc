@@ -18,8 +18,8 @@ Skeleton Skeleton::Winter(double height_m) {
     throw std::invalid_argument("skeleton height " + std::to_string(height_m) +
                                 " m is out of range; allowed is [0.5, 2.5]");
   }
-  // Global rest positions as fractions of the height H (MOTION_PRIOR.md §3.3), axes converted from
-  // SMPL-X native (x left, y up, z forward) to (x forward, y left, z up).
+  // Global rest positions as fractions of the height H (docs/motion_prior.md §4), axes converted
+  // from SMPL-X native (x left, y up, z forward) to (x forward, y left, z up).
   // clang-format off
   static constexpr double kFrac[kNumJoints][3] = {
       {0, 0, 0.585},                                   // pelvis: hip height + 0.055H

@@ -1,6 +1,6 @@
 // The human body skeleton every part of the reward service shares: the 22 SMPL-X body joints
-// (names, order, parents as in SMPL-X; MOTION_PRIOR.md §3.1) with licence-free rest offsets from
-// Winter's proportions scaled by a body height (MOTION_PRIOR.md §3.3), and forward kinematics.
+// (names, order, parents as in SMPL-X; docs/motion_prior.md §3) with licence-free rest offsets from
+// Winter's proportions scaled by a body height (§4 there), and forward kinematics.
 //
 // Frame: z up, x forward (the way the body faces at rest), y to the body's left: the same axes as
 // the H1 pelvis frame in MuJoCo, so robot and human share one world frame. Units: metres. The rest
@@ -50,7 +50,7 @@ inline constexpr std::array<std::string_view, kNumJoints> kJointNames = {
     "neck",       "left_collar", "right_collar", "head",       "left_shoulder", "right_shoulder",
     "left_elbow", "right_elbow", "left_wrist",   "right_wrist"};
 
-// SMPL-X parents (MOTION_PRIOR.md §3.1).
+// SMPL-X parents (docs/motion_prior.md §3).
 inline constexpr std::array<int, kNumJoints> kParents = {-1, 0, 0, 0, 1,  2,  3,  4,  5,  6,  7,
                                                          8,  9, 9, 9, 12, 13, 14, 16, 17, 18, 19};
 
@@ -75,8 +75,8 @@ struct BodyState {
 
 class Skeleton {
  public:
-  // Winter/Drillis-Contini proportions scaled by `height_m` (MOTION_PRIOR.md §3.3, table converted
-  // to this file's axes). Throws std::invalid_argument unless 0.5 <= height_m <= 2.5.
+  // Winter/Drillis-Contini proportions scaled by `height_m` (docs/motion_prior.md §4, table
+  // converted to this file's axes). Throws std::invalid_argument unless 0.5 <= height_m <= 2.5.
   static Skeleton Winter(double height_m);
 
   // Rest joint positions from a text file with one line "name x y z" per SMPL-X body joint, in the

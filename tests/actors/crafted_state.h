@@ -18,7 +18,8 @@
 
 namespace flam::sim::testing {
 
-inline double Gauss(double d) { return std::pow(0.1, d * d); }  // §3.1 gaussian, 0.1 at margin
+// docs/humanoid_bench.md §9: gaussian, 0.1 at one margin.
+inline double Gauss(double d) { return std::pow(0.1, d * d); }
 
 struct State {
   std::vector<double> qpos, qvel, ctrl;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string_view>
+
 #include "common/config.h"
 
 namespace flam::common {
@@ -26,6 +29,31 @@ TEST(RunConfigTest, TheRunSectionLoadsTaskAndSeed) {
   EXPECT_EQ(view.run.task, "h1-walk-v0");
   EXPECT_EQ(view.run.seed, 11u);
   EXPECT_THROW(LoadConfigFromString(view, "run: {tsak: x}\n"), ConfigError);
+}
+
+// A process that reads the run section and ignores every other one through the one section list.
+struct RunOnlyView {
+  RunSection run;
+  template <class V>
+  void Visit(V& v) {
+    v.Section("run", run);
+    IgnoreOtherSections(v, {"run"});
+  }
+};
+
+TEST(RunConfigTest, OtherSectionsAreIgnoredButTheOwnOnesStayStrict) {
+  RunOnlyView view;
+  LoadConfigFromString(view,
+                       "run: {seed: 4}\ntransport: {dds: cyclone}\nactor: {envs: 2}\n"
+                       "reward: {workers: 1}\nlearner: {steps: 3}\nlaunch: {actors: 2}\n",
+                       {"learner.steps=9"});  // another process's override does nothing here
+  EXPECT_EQ(view.run.seed, 4u);
+  EXPECT_THROW(LoadConfigFromString(view, "", {"run.sede=3"}), ConfigError);
+  EXPECT_THROW(LoadConfigFromString(view, "runs: {seed: 4}\n"), ConfigError);
+  struct Ignorer {
+    void Ignore(std::string_view) {}
+  } ignorer;
+  EXPECT_THROW(IgnoreOtherSections(ignorer, {"runn"}), std::logic_error);
 }
 
 TEST(RunConfigTest, AdmittedActorIdsAreAnIdListCheckedWhereverTheyAreSet) {

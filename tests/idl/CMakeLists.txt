@@ -1,6 +1,6 @@
 # Transport tests. The multi-process ones start transport_peer (the writing side) so that samples
 # cross loopback even between two participants of the same vendor; everything stays on 127.0.0.1.
-add_library(flam_transport_test_support STATIC test_samples.cc child_process.cc)
+add_library(flam_transport_test_support STATIC test_samples.cc)
 target_include_directories(flam_transport_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flam_transport_test_support PUBLIC flam_transport)
 flam_warnings(flam_transport_test_support)

@@ -89,7 +89,7 @@ TEST(HostNetworkTest, DomainAndParticipantCountMustFitTheUdpPortRange) {
   TransportConfig config;
   config.domain = 232;
   config.max_participants_per_host = 1;
-  EXPECT_EQ(HighestRtpsPort(config), 7400 + 250 * 232 + 11);  // RTPS port mapping, DDS.md §1
+  EXPECT_EQ(HighestRtpsPort(config), 7400 + 250 * 232 + 11);  // port mapping, docs/transport.md §8
   EXPECT_NO_THROW(ValidateTransportConfig(config));
   config.max_participants_per_host = 64;
   EXPECT_TRANSPORT_ERROR(ValidateTransportConfig(config), "needs UDP ports up to 65537");

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/child_process.h"
 #include "common/shutdown.h"
 #include "idl/transport/transport.h"
-#include "tests/idl/child_process.h"
 #include "tests/idl/test_samples.h"
 
 namespace flam::transport {
@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using testing::ChildProcess;
+using common::ChildProcess;
 
 constexpr auto kPeerStart = 60s;
 constexpr auto kDelivery = 60s;

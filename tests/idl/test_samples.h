@@ -15,12 +15,12 @@
 namespace flam::transport::testing {
 
 // Dimensions of a full-length segment: l_s = 145 steps of the h1 task with a 210-float observation;
-// 37,648 floats, ~150 KB like the segments DDS.md measured.
+// 37,648 floats, ~150 KB like the segments of docs/transport.md §9.
 inline constexpr uint32_t kSegmentSteps = 145;
 inline constexpr uint32_t kSegmentObsDim = 210;
 inline constexpr uint32_t kSegmentActionDim = 19;
 
-// 20 MB of weights: 5M float32 (DDS.md's 20,000,016 B sample).
+// 20 MB of weights: 5M float32 (the 20,000,016 B sample of docs/transport.md §9).
 inline constexpr size_t kLargeWeightFloats = 5'000'000;
 
 // Valid samples (they pass Validate as built; Writer::Write then stamps seq and send time).

@@ -5,7 +5,7 @@
 namespace flam::transport {
 namespace {
 
-// The QoS contract the components rely on (DESIGN.md "Topics"; DDS.md §3). Behaviour behind it is
+// The QoS contract the components rely on (docs/transport.md §10). Behaviour behind it is
 // exercised end to end in transport_test.cc.
 TEST(TopicsTest, SegmentsKeepTheNewestHistoryPerActorAndNeverDropWhileMatched) {
   const TopicSpec spec = SegmentsTopic();
@@ -15,7 +15,7 @@ TEST(TopicsTest, SegmentsKeepTheNewestHistoryPerActorAndNeverDropWhileMatched) {
   EXPECT_EQ(spec.writer_history, History::kKeepAll);
   EXPECT_EQ(spec.writer_depth, kSegmentHistory);
   EXPECT_EQ(spec.reader_history, History::kKeepAll);
-  EXPECT_GE(kSegmentHistory, 16);  // DESIGN.md: writer keep-last N, N >= 16
+  EXPECT_GE(kSegmentHistory, 16);  // the first design's N >= 16, docs/transport.md §10
 }
 
 TEST(TopicsTest, LabelledSegmentsHaveTheSegmentsContract) {

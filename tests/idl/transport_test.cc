@@ -11,16 +11,16 @@
 #include <numeric>
 #include <thread>
 
+#include "common/child_process.h"
 #include "common/config.h"
 #include "common/shutdown.h"
-#include "tests/idl/child_process.h"
 #include "tests/idl/test_samples.h"
 
 namespace flam::transport {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::ChildProcess;
+using common::ChildProcess;
 using testing::MakeLabelled;
 using testing::MakeSegment;
 using testing::MakeStatus;
@@ -216,8 +216,8 @@ TEST_P(TransportTest, EveryMessageTypeRoundTripsFieldByField) {
   ExpectPeerSucceeded(*peer);
 }
 
-// DDS.md §3's late-joiner scenario: versions 1..3 of 20 MB weights are written, the reader joins
-// 3 s later and gets exactly version 3.
+// The late-joiner scenario of docs/transport.md §10: versions 1..3 of 20 MB weights are written,
+// the reader joins 3 s later and gets exactly version 3.
 TEST_P(TransportTest, LateReaderGetsOnlyTheNewestLargeWeights) {
   auto peer = StartPeer("weights_late");
   ASSERT_TRUE(peer->WaitForLine("written", kPeerStart)) << "the peer never wrote the weights";
@@ -463,7 +463,7 @@ TEST(TransportConfigTest, DefaultsStayOnLoopbackWithUnicastDiscovery) {
   EXPECT_EQ(config.interface, "lo");
   EXPECT_EQ(config.peers, std::vector<std::string>{"127.0.0.1"});
   EXPECT_FALSE(config.multicast);
-  EXPECT_EQ(config.heartbeat_ms, 50);  // DDS.md §2: <= 100 ms
+  EXPECT_EQ(config.heartbeat_ms, 50);  // docs/transport.md §9: <= 100 ms
   EXPECT_EQ(config.socket_buffer_bytes, 4 << 20);
 }
 

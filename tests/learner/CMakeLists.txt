@@ -18,19 +18,19 @@ if(FLAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
   add_subdirectory(service)
 endif()
 
-if(TARGET flam_learner_sim)
+if(TARGET flam_learner_apps)
   flam_test(learner_learning_tests
     SOURCES learning_test.cc
-    DEPS flam_learner_sim
+    DEPS flam_learner_apps
     LABELS slow
     TIMEOUT 1200)
   target_compile_definitions(learner_learning_tests PRIVATE FLAM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The adapter flam-train-local uses to train on the simulation library's tasks.
-if(TARGET flam_learner_sim)
+if(TARGET flam_learner_apps)
   flam_test(learner_app_tests
     SOURCES apps/sim_env_adapter_test.cc apps/episode_labeler_test.cc apps/eval_video_test.cc
-    DEPS flam_learner_sim
+    DEPS flam_learner_apps
     LABELS unit)
 endif()

@@ -13,6 +13,7 @@
 #include "common/config.h"
 #include "common/log.h"
 #include "learner/apps/sim_env_adapter.h"
+#include "learner/apps/train_local_config.h"
 #include "learner/tdmpc2/runtime.h"
 #include "learner/train/trainer.h"
 
@@ -26,17 +27,16 @@ TEST(LearningTest, TinyTdMpc2LearnsCartPoleSwingUp) {
       std::filesystem::temp_directory_path() /
       ("flam_learning_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   std::filesystem::remove_all(dir);
-  TrainLocalConfig c;
-  common::LoadConfig(
-      c,
-      (std::filesystem::path(FLAM_TEST_SOURCE_DIR) / "bench/learning/cartpole_tiny.yaml").string(),
-      {});
-  c.task = "dmc-cartpole-swingup-v0";
+  TrainLocalConfig c = LoadTrainLocalFile((std::filesystem::path(FLAM_TEST_SOURCE_DIR) /
+                                           "bench/learning/cartpole_tiny.yaml")
+                                              .string())
+                           .train;
+  c.run.task = "dmc-cartpole-swingup-v0";
   c.steps = 20000;
   c.eval_freq = 5000;  // evaluations at 0, 5k, 10k, 15k and 20k, as the runs the bar comes from
-  c.seed = 1;
+  c.run.seed = 1;
   c.work_dir = dir.string();
-  SimEnvAdapter env(sim::MakeEnv(c.task));
+  SimEnvAdapter env(sim::MakeEnv(c.run.task));
   Trainer trainer(c, env);
   EXPECT_EQ(trainer.seed_steps(), 2500);  // the reference's max(1000, 5 * 500)
   const TrainResult r = trainer.Run();

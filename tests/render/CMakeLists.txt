@@ -1,5 +1,5 @@
 flam_test(render_tests
-  SOURCES canvas_test.cc gl_context_test.cc image_test.cc scene_renderer_test.cc
+  SOURCES canvas_test.cc font_test.cc gl_context_test.cc image_test.cc scene_renderer_test.cc
           video_writer_test.cc ../actors/test_support.cc
   DEPS flam_render flam_video flam_sim
   LABELS unit

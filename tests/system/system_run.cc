@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tests/idl/child_process.h"
+#include "common/child_process.h"
 #include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
 
@@ -20,7 +20,7 @@ namespace flam::system_test {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using transport::testing::ChildProcess;
+using common::ChildProcess;
 namespace fs = std::filesystem;
 
 constexpr const char* kIp = "/usr/sbin/ip";

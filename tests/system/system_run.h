@@ -104,7 +104,7 @@ class SystemRun {
 
 // Two network namespaces joined by a veth pair whose two ends have the same name (so one run
 // file's transport.interface fits both "hosts"), addresses 10.200.0.1 (A) and 10.200.0.2 (B), as
-// DDS.md §4. Deleted (with the veth) on destruction.
+// docs/transport.md §11. Deleted (with the veth) on destruction.
 class NetnsPair {
  public:
   // Throws std::runtime_error with the `ip` output when namespaces cannot be made (not root, no

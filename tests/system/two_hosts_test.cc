@@ -1,10 +1,10 @@
-// Two "hosts" as network namespaces joined by a veth pair (DDS.md §4): the learner and the reward
-// service in namespace A (10.200.0.1), two actors in namespace B (10.200.0.2). Each host runs the
-// multi-host procedure of the README: the same run file and the same host list everywhere, and
-// `deploy/flam up --hosts FILE --host NAME` on each host, which starts the roles of its line. The
-// run file names the NIC (both ends of the pair have the same name, as hosts with the same NIC
-// would) and picks the discovery: multicast, or a Fast DDS discovery server that host A starts.
-// Skipped when network namespaces cannot be made (not root).
+// Two "hosts" as network namespaces joined by a veth pair (docs/transport.md §11): the learner and
+// the reward service in namespace A (10.200.0.1), two actors in namespace B (10.200.0.2). Each host
+// runs the multi-host procedure of the README: the same run file and the same host list
+// everywhere, and `deploy/flam up --hosts FILE --host NAME` on each host, which starts the roles of
+// its line. The run file names the NIC (both ends of the pair have the same name, as hosts with the
+// same NIC would) and picks the discovery: multicast, or a Fast DDS discovery server that host A
+// starts. Skipped when network namespaces cannot be made (not root).
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -9,5 +9,5 @@ cd .device-debs
 apt-get download \
   libmujoco-dev libmujoco2.2.2 libyaml-cpp-dev libyaml-cpp0.7 libspdlog-dev libspdlog1.10 \
   libfmt-dev libfmt9 libcli11-dev nlohmann-json3-dev libtinyxml2-dev libtinyxml2-9 \
-  libeigen3-dev libbenchmark-dev libbenchmark1debian libpng-dev libpng16-16
+  libeigen3-dev libpng-dev libpng16-16
 du -sh .

@@ -17,16 +17,17 @@ export LD_LIBRARY_PATH="$root/usr/lib/x86_64-linux-gnu:${LD_LIBRARY_PATH:-}"
 torch_prefix=$(python3 -c 'import torch; print(torch.utils.cmake_prefix_path)')
 cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DFLAM_WITH_DDS=OFF -DFLAM_WITH_SIM=ON -DFLAM_WITH_TORCH=ON -DFLAM_BUILD_TESTS=OFF \
+  -DFLAM_METRICS_HTTP=OFF \
   -DCMAKE_PREFIX_PATH="$root/usr;$torch_prefix" -DCMAKE_INCLUDE_PATH="$root/usr/include" \
   -DCMAKE_LIBRARY_PATH="$root/usr/lib/x86_64-linux-gnu" 2>&1 | tail -5
 cmake --build build-gpu -j"$(nproc)" --target flam-train-local flam-bench-learning 2>&1 | tail -3
 nvidia-smi --query-gpu=name,memory.total --format=csv | tee "$out/gpu.txt"
 stage=${STAGE_S:-240}
 timeout -s INT "$stage" build-gpu/bin/flam-train-local --config bench/learning/gpu.yaml \
-  --task dmc-cartpole-swingup-v0 --set steps="${CARTPOLE_STEPS:-100000}" --set eval_freq=10000 \
+  --task dmc-cartpole-swingup-v0 --set learner.steps="${CARTPOLE_STEPS:-100000}" --set learner.eval_freq=10000 \
   --work-dir "$out/cartpole" 2>&1 | grep -E "eval at|steps/s|parameters" | tail -15 || true
 timeout -s INT "$stage" build-gpu/bin/flam-bench-learning --config bench/learning/gpu.yaml \
-  --tasks h1-walk-v0 --seeds 1 --jobs 2 --eval-freq 5000 --set steps="${WALK_STEPS:-20000}" \
+  --tasks h1-walk-v0 --seeds 1 --jobs 2 --eval-freq 5000 --set learner.steps="${WALK_STEPS:-20000}" \
   --out "$out/walk" 2>&1 | tail -5 || true
 build-gpu/bin/flam-bench-learning --tasks h1-walk-v0 --seeds 1 --eval-freq 5000 --analyze-only \
   --out "$out/walk" > /dev/null 2>&1 || true

@@ -10,7 +10,7 @@
 
 namespace flam::transport::cyclone {
 
-// Large-sample tuning of DDS.md §2 ("large-cfg"): 64 KB datagrams, 63 KiB fragments (Cyclone's
+// Large-sample tuning (docs/transport.md §9): 64 KB datagrams, 63 KiB fragments (Cyclone's
 // defaults, 14,720 B and 1,344 B, make a 20 MB sample ~15,000 fragments).
 inline constexpr const char* kMaxMessageSize = "65500B";
 inline constexpr const char* kFragmentSize = "63KiB";

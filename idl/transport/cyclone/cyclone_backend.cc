@@ -172,7 +172,7 @@ void ApplySpec(const Qos& qos, const TopicSpec& spec, History kind, int depth) {
     dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, depth,
                                 spec.max_instances * depth, spec.max_instances, depth);
   }
-  // XCDR1 only: Fast DDS 2.9 has no XCDR2 (DDS.md §1).
+  // XCDR1 only: Fast DDS 2.9 has no XCDR2 (docs/transport.md §8).
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos.get(), 1, &xcdr1);
 }
@@ -342,8 +342,9 @@ class CycloneParticipant final : public ParticipantImpl {
     options.rmem_max = ReadRmemMax();
     options.wmem_max = ReadWmemMax();
     // Developer aid: FLAM_CYCLONE_TRACE=<path> makes Cyclone write the configuration it actually
-    // uses to <path>.<pid> (DDS.md §2: the way to check that a setting took effect), and with
-    // FLAM_CYCLONE_TRACE_CATEGORIES=trace everything it does (DDS-Security handshakes included).
+    // uses to <path>.<pid> (docs/transport.md §9: how to check that a setting took effect), and
+    // with FLAM_CYCLONE_TRACE_CATEGORIES=trace everything it does (DDS-Security handshakes
+    // included).
     if (const char* trace = std::getenv("FLAM_CYCLONE_TRACE"); trace != nullptr && *trace != '\0') {
       options.trace_file = fmt::format("{}.{}", trace, getpid());
     }

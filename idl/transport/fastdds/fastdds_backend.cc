@@ -299,7 +299,7 @@ class FastDdsParticipant final : public ParticipantImpl {
   void RegisterType() {
     dds::TypeSupport type(new typename PubSub<T>::Type());
     // No TypeInformation/TypeObject on the wire: Cyclone drops endpoints that carry Fast DDS 2.9's
-    // TypeInformation (DDS.md §1).
+    // TypeInformation (docs/transport.md §8).
     type->auto_fill_type_information(false);
     type->auto_fill_type_object(false);
     Check(participant_->register_type(type), fmt::format("register_type {}", type.get_type_name()));

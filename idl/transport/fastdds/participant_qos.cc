@@ -46,7 +46,8 @@ void ApplyTopic(Qos& qos, const TopicSpec& spec, History kind, int depth) {
   qos.durability().kind = spec.durability == Durability::kTransientLocal
                               ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
                               : dds::VOLATILE_DURABILITY_QOS;
-  // Unbounded sequences: fastddsgen sizes them for 100 elements, so payloads must grow (DDS.md §2).
+  // Unbounded sequences: fastddsgen sizes them for 100 elements, so payloads must grow
+  // (docs/transport.md §9).
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.data_sharing().off();  // no /dev/shm files (see the header)
 }
@@ -112,7 +113,7 @@ dds::DomainParticipantQos MakeParticipantQos(const TransportConfig& config) {
   qos.transport().listen_socket_buffer_size = static_cast<uint32_t>(config.socket_buffer_bytes);
 
   auto& builtin = qos.wire_protocol().builtin;
-  // No XTypes type lookup; the types carry no TypeObject/TypeInformation (DDS.md §1).
+  // No XTypes type lookup; the types carry no TypeObject/TypeInformation (docs/transport.md §8).
   builtin.typelookup_config.use_client = false;
   builtin.typelookup_config.use_server = false;
   builtin.readerHistoryMemoryPolicy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;

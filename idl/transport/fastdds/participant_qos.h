@@ -1,5 +1,5 @@
 // The Fast DDS QoS of the transport: the participant QoS for a TransportConfig (the transport
-// tuning DDS.md §2 found necessary and the discovery mode: unicast peers, multicast, or a
+// tuning of docs/transport.md §9 and the discovery mode: unicast peers, multicast, or a
 // discovery-server client) and the DataWriter/DataReader QoS of a topic (topics.h). Kept apart from
 // the backend so that tests can check them without creating entities (deploy/profiles/fastdds.xml
 // mirrors them).
@@ -13,10 +13,11 @@
 
 namespace flam::transport::fastdds {
 
-// Fast DDS discovery server GUID prefix for server id 0 ("DS" 00 "_EPROSIMA"; DDS.md §4).
+// Fast DDS discovery server GUID prefix for server id 0 ("DS" 00 "_EPROSIMA";
+// docs/transport.md §11).
 inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 
-// UDP payload per datagram: fragments are then 65,324 B (DDS.md §2).
+// UDP payload per datagram: fragments are then 65,324 B (docs/transport.md §9).
 inline constexpr uint32_t kMaxMessageSize = 65500;
 
 // Builds the participant QoS. Throws TransportError for a config the host cannot honour (unknown

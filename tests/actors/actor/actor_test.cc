@@ -13,11 +13,11 @@
 
 #include "actors/actor/weights_receiver.h"
 #include "actors/sim/registry.h"
+#include "common/child_process.h"
 #include "common/shutdown.h"
 #include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "render/video_writer.h"
-#include "tests/idl/child_process.h"
 #include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
 
@@ -319,31 +319,31 @@ TEST_F(ActorTest, AStopPublishesEveryRunningEpisodeAsTruncated) {
 TEST_F(ActorTest, BackPressureMakesTheActorWaitAndLoseNoSegment) {
   transport::Reader<msg::TrajectorySegment> reader(peer_);  // matched, but not read at first
   flam::testing::StatusWatcher watcher(peer_);
-  transport::testing::ChildProcess actor({FLAM_ACTOR_EXE,
-                                          "--run",
-                                          run_,
-                                          "--domain",
-                                          std::to_string(transport::testing::kTestDomain),
-                                          "--dds",
-                                          "fastdds",
-                                          "--actor-id",
-                                          "3",
-                                          "--set",
-                                          std::string("run.task=") + kTask,
-                                          "--set",
-                                          "run.segment_steps=50",
-                                          "--set",
-                                          "actor.queue_segments=4",
-                                          "--set",
-                                          "actor.max_env_steps=12000",
-                                          "--set",
-                                          "actor.max_steps_per_s=0",
-                                          "--set",
-                                          "actor.status_period_ms=100",
-                                          "--set",
-                                          "actor.episode_id_base=1000",
-                                          "--set",
-                                          "actor.wait_for_readers=1"});
+  common::ChildProcess actor({FLAM_ACTOR_EXE,
+                              "--run",
+                              run_,
+                              "--domain",
+                              std::to_string(transport::testing::kTestDomain),
+                              "--dds",
+                              "fastdds",
+                              "--actor-id",
+                              "3",
+                              "--set",
+                              std::string("run.task=") + kTask,
+                              "--set",
+                              "run.segment_steps=50",
+                              "--set",
+                              "actor.queue_segments=4",
+                              "--set",
+                              "actor.max_env_steps=12000",
+                              "--set",
+                              "actor.max_steps_per_s=0",
+                              "--set",
+                              "actor.status_period_ms=100",
+                              "--set",
+                              "actor.episode_id_base=1000",
+                              "--set",
+                              "actor.wait_for_readers=1"});
   // 12,000 steps = 24 episodes of 10 segments: more than the writer and reader hold together.
   const auto blocked = watcher.WaitFor(
       "actor", 3,

@@ -42,7 +42,7 @@ TEST_F(H1ModelTest, HasTheReferenceBodiesJointsSitesActuatorsAndSensorsInOrder) 
   EXPECT_EQ(b().nq, r().nq);
   EXPECT_EQ(b().nv, r().nv);
   EXPECT_EQ(b().nbody, r().nbody);
-  EXPECT_EQ(b().nsensordata, r().nsensordata);  // 14, HB §1.3
+  EXPECT_EQ(b().nsensordata, r().nsensordata);  // 14, docs/humanoid_bench.md §2
   EXPECT_EQ(b().nsite, r().nsite);
   for (int i = 0; i < b().nbody; ++i) EXPECT_EQ(RefId(mjOBJ_BODY, i), i) << "body " << i;
   for (int i = 0; i < b().njnt; ++i) EXPECT_EQ(RefId(mjOBJ_JOINT, i), i) << "joint " << i;
@@ -65,7 +65,7 @@ TEST_F(H1ModelTest, MassesInertiasAndJointParametersAreEqual) {
     for (int k = 0; k < 4; ++k)
       EXPECT_EQ(b().body_iquat[4 * i + k], r().body_iquat[4 * i + k]) << i;
   }
-  EXPECT_NEAR(b().body_subtreemass[1], 51.65, 1e-3);  // HB §1.6
+  EXPECT_NEAR(b().body_subtreemass[1], 51.65, 1e-3);  // docs/humanoid_bench.md §1
   for (int j = 0; j < b().njnt; ++j) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(b().jnt_axis[3 * j + k], r().jnt_axis[3 * j + k]) << j;
     for (int k = 0; k < 2; ++k) EXPECT_EQ(b().jnt_range[2 * j + k], r().jnt_range[2 * j + k]) << j;
@@ -114,7 +114,7 @@ TEST_F(H1ModelTest, CollisionGeometryIsPrimitiveAndIsWhatTheFitGives) {
 }
 
 TEST(H1ModelObsTest, ObservationSizesMatchHumanoidBench) {
-  // HB §2.2, h1 column.
+  // docs/humanoid_bench.md §7, h1 column.
   const std::pair<const char*, int> sizes[] = {
       {"h1-walk-v0", 51},           {"h1-stand-v0", 51},        {"h1-sit_hard-v0", 64},
       {"h1-balance_simple-v0", 64}, {"h1-balance_hard-v0", 77}, {"h1-reach-v0", 57},

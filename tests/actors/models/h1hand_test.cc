@@ -52,14 +52,14 @@ class H1HandModelTest : public ::testing::Test {
 };
 
 TEST_F(H1HandModelTest, HasTheReferenceTreeJointsAndTendonsInOrder) {
-  EXPECT_EQ(b().nq, 76);  // HB §0
+  EXPECT_EQ(b().nq, 76);  // docs/humanoid_bench.md §1
   EXPECT_EQ(b().nv, 75);
   EXPECT_EQ(b().nu, 61);
   ASSERT_EQ(b().nbody, r().nbody);
   ASSERT_EQ(b().njnt, r().njnt);
   ASSERT_EQ(b().ntendon, r().ntendon);
   EXPECT_EQ(b().nsite, r().nsite);
-  EXPECT_EQ(b().nsensordata, r().nsensordata);  // 14, HB §1.3
+  EXPECT_EQ(b().nsensordata, r().nsensordata);  // 14, docs/humanoid_bench.md §2
   for (int i = 0; i < b().nbody; ++i) {
     EXPECT_EQ(Name(b(), mjOBJ_BODY, i), Name(r(), mjOBJ_BODY, i)) << "body " << i;
     EXPECT_EQ(b().body_parentid[i], r().body_parentid[i]) << Name(b(), mjOBJ_BODY, i);
@@ -75,7 +75,7 @@ TEST_F(H1HandModelTest, HasTheReferenceTreeJointsAndTendonsInOrder) {
     for (int k = 0; k < 2; ++k)
       EXPECT_EQ(b().jnt_range[2 * j + k], r().jnt_range[2 * j + k]) << name;
   }
-  // HB §1.3: qpos runs left arm, left wrist yaw, left hand, then the right side.
+  // docs/humanoid_bench.md §2: qpos runs left arm, left wrist yaw, left hand, then the right side.
   EXPECT_EQ(b().jnt_qposadr[mj_name2id(&b(), mjOBJ_JOINT, "left_wrist_yaw")], 22);
   EXPECT_EQ(b().jnt_qposadr[mj_name2id(&b(), mjOBJ_JOINT, "right_shoulder_pitch")], 47);
   EXPECT_EQ(b().jnt_qposadr[mj_name2id(&b(), mjOBJ_JOINT, "rh_THJ1")], 75);
@@ -106,7 +106,7 @@ TEST_F(H1HandModelTest, MassesAndInertiasAreEqual) {
     }
     for (int k = 0; k < 4; ++k) EXPECT_EQ(b().body_iquat[4 * i + k], r().body_iquat[4 * i + k]);
   }
-  EXPECT_NEAR(b().body_subtreemass[1], 53.24, 1e-3);  // HB §1.6
+  EXPECT_NEAR(b().body_subtreemass[1], 53.24, 1e-3);  // docs/humanoid_bench.md §1
 }
 
 TEST_F(H1HandModelTest, ActuatorsAreTheReferenceServosInTheReferenceOrder) {
@@ -127,7 +127,7 @@ TEST_F(H1HandModelTest, ActuatorsAreTheReferenceServosInTheReferenceOrder) {
     EXPECT_EQ(b().actuator_ctrllimited[a], r().actuator_ctrllimited[a]) << name;
     EXPECT_EQ(b().actuator_forcelimited[a], r().actuator_forcelimited[a]) << name;
   }
-  // HB §1.3-1.4: wrist yaws at 15 and 20, the left hand from 21, the right from 41.
+  // docs/humanoid_bench.md §2: wrist yaws at 15 and 20, the left hand from 21, the right from 41.
   const auto& names = builtin_->spec().action_names;
   EXPECT_EQ(names[15], "left_wrist_yaw");
   EXPECT_EQ(names[20], "right_wrist_yaw");
@@ -195,7 +195,7 @@ TEST_F(H1HandModelTest, HandsCollideWithTheReferencePrimitivesAndFittedDistalCap
                                   their_meshes[i].begin()->values.end()))
         << name;
   }
-  EXPECT_EQ(distal, 10);  // HB §1.5: 5 distal phalanges per hand
+  EXPECT_EQ(distal, 10);  // docs/humanoid_bench.md §4: 5 distal phalanges per hand
 }
 
 TEST_F(H1HandModelTest, FittedGeomsAreWhatTheFitGivesAndTheBodyIsTheBuiltInH1s) {
@@ -233,7 +233,7 @@ TEST(H1StrongModelTest, HandServosAreTheStrongerOnesOfTheReference) {
     EXPECT_EQ(b.actuator_biasprm[10 * a + 2], r.actuator_biasprm[10 * a + 2]) << name;
     EXPECT_EQ(b.actuator_forcerange[2 * a + 1], r.actuator_forcerange[2 * a + 1]) << name;
   }
-  // HB §1.1: kp 50, force limit 50 on the hand servos but WRJ2.
+  // docs/humanoid_bench.md §3: kp 50, force limit 50 on the hand servos but WRJ2.
   const int wrj1 = mj_name2id(&b, mjOBJ_ACTUATOR, "lh_A_WRJ1");
   const int wrj2 = mj_name2id(&b, mjOBJ_ACTUATOR, "rh_A_WRJ2");
   const int j0 = mj_name2id(&b, mjOBJ_ACTUATOR, "rh_A_LFJ0");
@@ -244,7 +244,7 @@ TEST(H1StrongModelTest, HandServosAreTheStrongerOnesOfTheReference) {
 }
 
 TEST(H1HandModelObsTest, ObservationSizesMatchHumanoidBenchOnBothModels) {
-  // HB §2.2, h1hand column.
+  // docs/humanoid_bench.md §7, h1hand column.
   const std::pair<const char*, int> sizes[] = {
       {"h1hand-walk-v0", 151},          {"h1hand-reach-v0", 157},
       {"h1hand-sit_hard-v0", 164},      {"h1hand-balance_hard-v0", 177},

@@ -146,7 +146,8 @@ TEST(DoorSceneTest, AsksForTheHatchsGravityCompensationAsTheReferenceHasIt) {
   const int hatch = mj_name2id(&env->model(), mjOBJ_BODY, "door_hatch");
   env->Reset(0);
   ref.Reset(0);
-  // The same upward force m |g| at the hatch's centre of mass on both (HB §4.2 patch 5).
+  // The same upward force m |g| at the hatch's centre of mass on both (docs/humanoid_bench.md §5,
+  // patch 5).
   EXPECT_NEAR(env->data().xfrc_applied[6 * hatch + 2],
               ref.data().xfrc_applied[6 * mj_name2id(&ref.model(), mjOBJ_BODY, "door_hatch") + 2],
               1e-9);

@@ -32,13 +32,13 @@ TEST(EnvTest, SpecComesFromTheModelAndTheTask) {
   EXPECT_EQ(s.id, "h1-walk-v0");
   EXPECT_EQ(s.robot, "h1");
   EXPECT_EQ(s.task, "walk");
-  EXPECT_EQ(s.obs_dim, 51);  // HB §0: nq + nv = 26 + 25
+  EXPECT_EQ(s.obs_dim, 51);  // docs/humanoid_bench.md §1: nq + nv = 26 + 25
   EXPECT_EQ(s.action_dim, 19);
   EXPECT_EQ(s.max_episode_steps, 1000);
   EXPECT_EQ(s.frame_skip, 10);
   EXPECT_DOUBLE_EQ(s.control_dt, 0.02);  // 50 Hz
   EXPECT_EQ(s.success_bar, 700);
-  // HB §1.4 actuator order: left leg, right leg, torso, left arm, right arm.
+  // docs/humanoid_bench.md §2 actuator order: left leg, right leg, torso, left arm, right arm.
   ASSERT_EQ(s.action_names.size(), 19u);
   EXPECT_EQ(s.action_names.front(), "left_hip_yaw");
   EXPECT_EQ(s.action_names[10], "torso");
@@ -57,7 +57,7 @@ TEST(EnvTest, ResetAddsAtMostOneCentimetreOfNoiseToEveryQposEntry) {
     int moved = 0;
     for (int i = 0; i < m.nq; ++i) {
       const double d = env->qpos()[i] - m.key_qpos[i];
-      EXPECT_LE(std::abs(d), 0.01) << "qpos " << i;  // HB §3.5: U(-0.01, 0.01)
+      EXPECT_LE(std::abs(d), 0.01) << "qpos " << i;  // docs/humanoid_bench.md §8: U(-0.01, 0.01)
       moved += d != 0;
     }
     EXPECT_EQ(moved, m.nq);
@@ -77,7 +77,7 @@ TEST(EnvTest, ActionsMapAffinelyOntoTheFloat32ControlRange) {
   const int hip_pitch = mj_name2id(&m, mjOBJ_ACTUATOR, "left_hip_pitch");
   const int shoulder_roll = mj_name2id(&m, mjOBJ_ACTUATOR, "left_shoulder_roll");
   env->Step(std::vector<float>(19, 0.0f));
-  // HB §2.1: a = 0 is the mid-range target, computed in float32.
+  // docs/humanoid_bench.md §6: a = 0 is the mid-range target, computed in float32.
   EXPECT_EQ(env->data().ctrl[hip_pitch],
             static_cast<double>((0.0f + 1.0f) / 2.0f * (2.53f - -3.14f) + -3.14f));
   EXPECT_NEAR(env->data().ctrl[hip_pitch], -0.305, 1e-6);
@@ -217,17 +217,18 @@ TEST(EnvTest, WritesTheRobotPoseByJointName) {
   env->WriteRobotPose(pose);
   const auto q = env->qpos();
   for (int i = 0; i < 7; ++i) EXPECT_EQ(pose[i], static_cast<float>(q[i]));
-  EXPECT_EQ(pose[msg::PoseIndex("left_hip_pitch")], static_cast<float>(q[9]));  // HB §1.3
+  // qpos addresses: docs/humanoid_bench.md §2.
+  EXPECT_EQ(pose[msg::PoseIndex("left_hip_pitch")], static_cast<float>(q[9]));
   EXPECT_EQ(pose[msg::PoseIndex("right_knee")], static_cast<float>(q[15]));
   EXPECT_EQ(pose[msg::PoseIndex("right_elbow")], static_cast<float>(q[25]));
   EXPECT_EQ(pose[msg::PoseIndex("left_wrist_yaw")], 0.0f);  // h1 has no wrist yaw
 }
 
-// The wrist yaws land in the pose by name (HB §1.3 qpos addresses).
+// The wrist yaws land in the pose by name (docs/humanoid_bench.md §2 qpos addresses).
 void CheckWristYawPose(Env& env) {
   env.Reset(0);
   std::vector<double> q(env.qpos().begin(), env.qpos().end()), v(env.model().nv, 0.0);
-  q[22] = 0.5;   // left_wrist_yaw, HB §1.3
+  q[22] = 0.5;   // left_wrist_yaw, docs/humanoid_bench.md §2
   q[47] = -0.7;  // right_shoulder_pitch: after the left hand's 25 joints
   q[51] = 1.2;   // right_wrist_yaw
   env.SetStateAndEvaluate(q, v);
@@ -247,7 +248,7 @@ TEST(EnvTest, WritesTheWristYawOfTheHandRobot) {
 }
 
 TEST(EnvTest, RandomPolicyOnWalkScoresLikeAnUntrainedAgent) {
-  // HB §6: untrained (step 0) walk returns are 3-5.
+  // docs/humanoid_bench.md §12: untrained (step 0) walk returns are 3-5.
   const auto env = MakeEnv("h1-walk-v0");
   double total = 0;
   const int episodes = 20;
@@ -299,7 +300,8 @@ TEST_P(EveryTaskTest, BuiltInRunsTwoHundredFiniteSteps) {
   // The hand robot on the same scene: 100 steps (it is ~4x slower).
   const auto hand = MakeEnv("h1hand-" + GetParam() + "-v0");
   RunFiniteSteps(*hand, 100);
-  // HB §2.2: the hands add 50 qpos and 50 qvel entries (reach: robot part only, likewise).
+  // docs/humanoid_bench.md §7: the hands add 50 qpos and 50 qvel entries (reach: robot part only,
+  // likewise).
   EXPECT_EQ(hand->spec().obs_dim, env->spec().obs_dim + 100);
   EXPECT_EQ(hand->spec().reward_terms, env->spec().reward_terms);
 }

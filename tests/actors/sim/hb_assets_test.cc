@@ -1,5 +1,5 @@
-// Loading Humanoid-Bench's own files on MuJoCo 2.2.2: the §4.2 patches, the compiled gains of §1.4,
-// and clear errors for a missing or malformed asset directory.
+// Loading Humanoid-Bench's own files on MuJoCo 2.2.2: the patches and the compiled gains of
+// docs/humanoid_bench.md §5 and §3, and clear errors for a missing or malformed asset directory.
 #include "actors/sim/hb_assets.h"
 
 #include <gtest/gtest.h>
@@ -119,12 +119,12 @@ TEST(HbAssetsTest, HandRobotLoadsWithTheReferenceServoGains) {
   if (!HumanoidBenchAssets()) GTEST_SKIP() << NoAssetsMessage();
   Env& env = ReferenceEnv("h1hand-walk-v0");
   const mjModel& m = env.model();
-  EXPECT_EQ(m.nu, 61);  // HB §0
+  EXPECT_EQ(m.nu, 61);  // docs/humanoid_bench.md §1
   EXPECT_EQ(env.spec().obs_dim, 151);
   EXPECT_TRUE(AnyContains(env.spec().patches, "kv servos: 8 default class(es)"));
   EXPECT_TRUE(AnyContains(env.spec().patches, "removed <option ls_iterations=\"50\">"));
   EXPECT_TRUE(AnyContains(env.spec().patches, "removed <flag eulerdamp=\"enable\">"));
-  // HUMANOID_BENCH.md §1.4: (actuator, kp, kv, force limit).
+  // docs/humanoid_bench.md §3: (actuator, kp, kv, force limit).
   struct Gain {
     const char* name;
     double kp, kv, force;
@@ -151,7 +151,7 @@ TEST(HbAssetsTest, HandRobotLoadsWithTheReferenceServoGains) {
     EXPECT_EQ(m.actuator_biasprm[10 * a + 2], -g.kv) << g.name;
     EXPECT_EQ(m.actuator_forcerange[2 * a + 1], g.force) << g.name;
   }
-  // §2.1: the J0 tendon targets span [0, 3.1415] and the wrist yaw sits at index 15 and 20.
+  // docs/humanoid_bench.md §3, §2: J0 tendon targets span [0, 3.1415], wrist yaws at 15 and 20.
   EXPECT_EQ(m.actuator_ctrlrange[2 * mj_name2id(&m, mjOBJ_ACTUATOR, "lh_A_FFJ0") + 1], 3.1415);
   EXPECT_EQ(env.spec().action_names[15], "left_wrist_yaw");
   EXPECT_EQ(env.spec().action_names[20], "right_wrist_yaw");
@@ -184,7 +184,7 @@ TEST(HbAssetsTest, KeyframesWithTrailingWhitespaceKeepTheirLength) {
   Env& env = ReferenceEnv("h1hand-balance_hard-v0");
   EXPECT_TRUE(AnyContains(env.spec().patches, "whitespace"));
   EXPECT_EQ(env.model().nq, 76 + 14);
-  EXPECT_EQ(env.spec().obs_dim, 177);  // HB §2.2
+  EXPECT_EQ(env.spec().obs_dim, 177);  // docs/humanoid_bench.md §7
 }
 
 TEST(HbAssetsTest, DoorGravityCompensationIsEmulated) {
@@ -194,7 +194,8 @@ TEST(HbAssetsTest, DoorGravityCompensationIsEmulated) {
   ASSERT_EQ(lm.gravcomp.size(), 1u);
   EXPECT_EQ(lm.gravcomp[0].body, mj_name2id(lm.model.get(), mjOBJ_BODY, "door_hatch"));
   EXPECT_EQ(lm.gravcomp[0].gravcomp, 1.0);
-  EXPECT_NEAR(lm.model->body_mass[lm.gravcomp[0].body], 2.1614, 1e-3);  // HB §4.2 patch 5
+  // docs/humanoid_bench.md §5, patch 5: the hatch's mass.
+  EXPECT_NEAR(lm.model->body_mass[lm.gravcomp[0].body], 2.1614, 1e-3);
 }
 
 }  // namespace

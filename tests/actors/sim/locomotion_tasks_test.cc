@@ -1,4 +1,4 @@
-// Every locomotion reward against the reference formula (HUMANOID_BENCH.md §3.2, §3.3; the
+// Every locomotion reward against the reference formula (docs/humanoid_bench.md §9, §10; the
 // humanoid_bench/envs/*.py named per test) evaluated by hand at crafted states of the built-in H1:
 // standing, fallen, moving at a known velocity, touching a wall, on the chair, on the board
 // (tests/actors/crafted_state.h says how a crafted state is made).
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tasks/catalogue.h"
 #include "tests/actors/crafted_state.h"
 
 namespace flam::sim {
@@ -35,7 +36,7 @@ TEST_F(TaskTest, WalkPaysOneForStandingStillAtTheTargetSpeed) {
 
 TEST_F(TaskTest, WalkMovePaysFiveSixthsOfTheSpeedFraction) {
   Use("h1-walk-v0");
-  // §3.2 move(1) = (5 clip(v_x / 1, 0, 1) + 1) / 6.
+  // docs/humanoid_bench.md §9: move(1) = (5 clip(v_x / 1, 0, 1) + 1) / 6.
   EXPECT_NEAR(Eval(Still(0.5)).reward, (5 * 0.5 + 1) / 6, kEps);
   EXPECT_NEAR(Eval(Still(0.0)).reward, 1.0 / 6, kEps);
   EXPECT_NEAR(Eval(Still(-2.0)).reward, 1.0 / 6, kEps);
@@ -45,10 +46,10 @@ TEST_F(TaskTest, SmallControlAveragesTheQuadraticToleranceOverAllActuators) {
   Use("h1-walk-v0");
   State s = Still(1.0);
   const int knee = mj_name2id(&env_->model(), mjOBJ_ACTUATOR, "left_knee");
-  s.ctrl[knee] += 0.01;  // force kp * 0.01 = 3 N (knee kp 300, HB §1.4)
+  s.ctrl[knee] += 0.01;  // force kp * 0.01 = 3 N (knee kp 300, docs/humanoid_bench.md §3)
   const auto& r = Eval(s);
   EXPECT_NEAR(env_->data().actuator_force[knee], 3.0, 1e-9);
-  // §3.2: (4 + mean_i max(0, 1 - (F_i / 10)^2)) / 5 over the 19 actuators.
+  // docs/humanoid_bench.md §9: (4 + mean_i max(0, 1 - (F_i / 10)^2)) / 5 over the 19 actuators.
   const double expected = (4 + (18 + (1 - 0.09)) / 19) / 5;
   EXPECT_NEAR(Term(r, "small_control"), expected, kEps);
   EXPECT_NEAR(r.reward, expected, kEps);
@@ -61,7 +62,8 @@ TEST_F(TaskTest, AFallenRobotLosesStandingAndUprightAndTerminatesBelowTwentyCent
   const auto& r = Eval(s);
   const double h = Site("head", 2);
   const double zz = env_->data().xmat[9 * mj_name2id(&env_->model(), mjOBJ_BODY, "torso_link") + 8];
-  // §3.2: standing = 0.1^(((1.65 - h) / 0.4125)^2), upright = min(1, (1 + zz) / 1.9).
+  // docs/humanoid_bench.md §9: standing = 0.1^(((1.65 - h) / 0.4125)^2),
+  // upright = min(1, (1 + zz) / 1.9).
   EXPECT_NEAR(Term(r, "standing"), Gauss((1.65 - h) / 0.4125), kEps);
   EXPECT_NEAR(Term(r, "upright"), (1 + zz) / 1.9, kEps);
   EXPECT_NEAR(r.reward, Gauss((1.65 - h) / 0.4125) * (1 + zz) / 1.9, kEps);
@@ -74,7 +76,7 @@ TEST_F(TaskTest, StandPenalisesHorizontalSpeed) {
   Use("h1-stand-v0");
   EXPECT_NEAR(Eval(Still()).reward, 1.0, kEps);
   const auto& r = Eval(Still(1.0, -2.0));
-  // §3.2 dont_move = mean over x, y of 0.1^((v / 2)^2).
+  // docs/humanoid_bench.md §9: dont_move = mean over x, y of 0.1^((v / 2)^2).
   EXPECT_NEAR(Term(r, "dont_move"), (Gauss(0.5) + Gauss(1.0)) / 2, kEps);
   EXPECT_NEAR(r.reward, (Gauss(0.5) + Gauss(1.0)) / 2, kEps);
 }
@@ -209,7 +211,7 @@ TEST_F(TaskTest, SitHardRandomisesTheRobotBaseFromTheSeed) {
     EXPECT_NEAR(q[3] * q[3] + q[6] * q[6], 1.0, 1e-12);
     EXPECT_LE(std::abs(2 * std::atan2(q[6], q[3])), 1.8);
   }
-  EXPECT_EQ(env_->spec().obs_dim, 64);  // + the chair's free joint, HB §2.2
+  EXPECT_EQ(env_->spec().obs_dim, 64);  // + the chair's free joint, docs/humanoid_bench.md §7
   // The free chair is where the keyframe puts it; the reward is Sit's.
   State s = Still();
   s.qpos[0] = -0.25, s.qpos[2] = 0.70;
@@ -235,7 +237,7 @@ TEST_F(TaskTest, BalanceNeedsTheHeadAboveTwoMetresAndEndsOnForbiddenContacts) {
 
 TEST_F(TaskTest, BalanceHardHasTheSameRewardOnARollingSphere) {
   Use("h1-balance_hard-v0");
-  EXPECT_EQ(env_->spec().obs_dim, 77);  // two free bodies, HB §2.2
+  EXPECT_EQ(env_->spec().obs_dim, 77);  // two free bodies, docs/humanoid_bench.md §7
   const auto& r = Eval(Still(0.0, 1.0));
   EXPECT_NEAR(r.reward, (1 + Gauss(0.5)) / 2, kEps);  // dont_move with v_y = 1
   EXPECT_FALSE(r.terminated);
@@ -273,7 +275,7 @@ TEST_F(TaskTest, ReachPaysUprightnessAndHandProximity) {
     const auto& r = Eval(s);
     const auto obs = r.obs;
     const size_t n = obs.size();
-    ASSERT_EQ(n, 57u);  // HB §2.2: 26 + 25 + hand 3 + goal 3
+    ASSERT_EQ(n, 57u);  // docs/humanoid_bench.md §7: 26 + 25 + hand 3 + goal 3
     const double dx = obs[n - 6] - obs[n - 3], dy = obs[n - 5] - obs[n - 2],
                  dz = obs[n - 4] - obs[n - 1];
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -302,8 +304,9 @@ TEST_F(TaskTest, ReachGoalIsDrawnInsideTheReferenceBox) {
 }
 
 TEST(LocomotionTasksTest, NamesTheFourteenTasksOfThePaper) {
-  EXPECT_EQ(LocomotionTaskNames().size(), 14u);
-  for (auto name : LocomotionTaskNames()) EXPECT_NO_THROW(MakeLocomotionTask(name)) << name;
+  const auto names = tasks::TaskNames(tasks::Kind::kLocomotion);
+  EXPECT_EQ(names.size(), 14u);
+  for (auto name : names) EXPECT_NO_THROW(MakeLocomotionTask(name)) << name;
   EXPECT_THROW(MakeLocomotionTask("door"), std::invalid_argument);
 }
 

@@ -1,4 +1,4 @@
-// Every manipulation reward against the reference formula (HUMANOID_BENCH.md §3.4; the
+// Every manipulation reward against the reference formula (docs/humanoid_bench.md §11; the
 // humanoid_bench/envs/*.py named per test) evaluated by hand at crafted states of the built-in
 // h1hand (tests/actors/crafted_state.h): the door open, the box at the goal, the package at its
 // destination, the ball in the hoop, cubes in the cabinet, packages on the table, a handstand on
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tasks/catalogue.h"
 #include "tests/actors/crafted_state.h"
 
 namespace flam::sim {
@@ -23,21 +24,21 @@ using testing::Gauss;
 using testing::State;
 using ManipulationTest = testing::CraftedStateTest;
 
-double Linear(double d, double value_at_margin) {  // §3.1 linear at d margins
+double Linear(double d, double value_at_margin) {  // docs/humanoid_bench.md §9, linear
   return std::max(0.0, 1 - d * (1 - value_at_margin));
 }
 
 double Norm(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
 
 TEST(ManipulationTasksTest, NamesTheSevenTasksOfThePaper) {
-  EXPECT_EQ(ManipulationTaskNames(),
+  EXPECT_EQ(tasks::TaskNames(tasks::Kind::kManipulation),
             (std::vector<std::string_view>{"door", "push", "cabinet", "truck", "package",
                                            "basketball", "highbar_hard"}));
   EXPECT_THROW(MakeManipulationTask("kitchen"), std::invalid_argument);
 }
 
 TEST(ManipulationTasksTest, EpisodeLengthsAndSuccessBarsAreTheReferences) {
-  // HB §3.4 / §6: (id, episode length, success bar).
+  // docs/humanoid_bench.md §11, §12: (id, episode length, success bar).
   const struct {
     const char* id;
     int steps;
@@ -95,7 +96,8 @@ TEST_F(ManipulationTest, DoorPaysForTheDoorTheHatchTheHandsAndThePassage) {
 
 TEST_F(ManipulationTest, StandRewardsKeepEachTasksUprightShaping) {
   // stand_reward = standing tol(zz, [bound, inf), margin, linear, 0): door.py margin 0.9,
-  // package.py bound 0.8, basketball.py and cabinet.py the §3.2 default (0.9, 1.9).
+  // package.py bound 0.8, basketball.py and cabinet.py the default of
+  // docs/humanoid_bench.md §9 (0.9, 1.9).
   const struct {
     const char* id;
     double bound, margin;
@@ -119,7 +121,7 @@ TEST_F(ManipulationTest, StandRewardsKeepEachTasksUprightShaping) {
 TEST_F(ManipulationTest, DoorHatchIsWeightlessThroughEmulatedGravityCompensation) {
   Use("h1hand-door-v0");
   const int hatch = Id(mjOBJ_BODY, "door_hatch");
-  EXPECT_NEAR(env_->model().body_mass[hatch], 2.1614, 1e-3);  // HB §4.2 patch 5
+  EXPECT_NEAR(env_->model().body_mass[hatch], 2.1614, 1e-3);  // docs/humanoid_bench.md §5
   EXPECT_DOUBLE_EQ(env_->data().xfrc_applied[6 * hatch + 2], env_->model().body_mass[hatch] * 9.81);
   env_->Reset(1);  // re-applied after the reset zeroed it
   EXPECT_DOUBLE_EQ(env_->data().xfrc_applied[6 * hatch + 2], env_->model().body_mass[hatch] * 9.81);
@@ -255,7 +257,8 @@ TEST_F(ManipulationTest, BasketballThrowsAfterTheBallsFirstContactEvenWithTheFlo
   const int ball = Qpos("free_basketball");
   s.qpos[ball] = 1.0, s.qpos[ball + 1] = 0.0, s.qpos[ball + 2] = 0.11;  // r 0.1193: on the floor
   auto r = Eval(s);
-  // Kept quirk (HB §8.6): any contact of basketball_collision switches to throwing.
+  // Kept quirk (docs/humanoid_bench.md §13): any contact of basketball_collision switches to
+  // throwing.
   EXPECT_EQ(Term(r, "success_subtasks"), 1);
   const double hoop =
       Norm(1.0 - Site("hoop_center", 0), -Site("hoop_center", 1), 0.11 - Site("hoop_center", 2));
@@ -387,8 +390,8 @@ TEST_F(TruckTest, PicksUpPlacesAndRemovesWithEventBonuses) {
 }
 
 TEST_F(TruckTest, SkipsThePackageAfterOneThatMovesInTheSameStepAndPaysAllFiveOnTheTable) {
-  // Kept quirk (HB §8.4): truck.py removes from the list it iterates, so of five packages lifted
-  // at once a, c, e move now, b next step, d the step after.
+  // Kept quirk (docs/humanoid_bench.md §13): truck.py removes from the list it iterates, so of five
+  // packages lifted at once a, c, e move now, b next step, d the step after.
   for (const char* p : {"package_a", "package_b", "package_c", "package_d", "package_e"}) {
     Lift(p, 0.5);
   }
@@ -421,7 +424,8 @@ TEST_F(TruckTest, SkipsThePackageAfterOneThatMovesInTheSameStepAndPaysAllFiveOnT
 TEST_F(TruckTest, BookkeepingStartsAfreshEveryEpisode) {
   Lift("package_a", 0.5);
   EXPECT_EQ(Counts(Eval(s_)), 410);
-  // Fixed quirk (HB §8.4): the reference keeps these lists across episodes; here Reset clears them.
+  // Fixed quirk (docs/humanoid_bench.md §13): the reference keeps these lists across episodes;
+  // here Reset clears them.
   env_->Reset(1);
   EXPECT_EQ(Counts(Eval(Still())), 500);
 }

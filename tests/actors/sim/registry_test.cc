@@ -36,7 +36,7 @@ TEST(RegistryTest, AnUnknownIdIsAnErrorListingTheKnownOnes) {
 TEST(RegistryTest, HandRobotsRunOnTheBuiltInModelsWithoutAssets) {
   for (const char* id : {"h1hand-walk-v0", "h1strong-highbar_hard-v0"}) {
     const auto env = MakeEnv(id);
-    EXPECT_EQ(env->spec().action_dim, 61) << id;  // HB §0
+    EXPECT_EQ(env->spec().action_dim, 61) << id;  // docs/humanoid_bench.md §1
     EXPECT_TRUE(env->spec().patches.empty()) << id;
     EXPECT_NE(env->spec().model_source.find("actors/scenes/"), std::string::npos);
   }

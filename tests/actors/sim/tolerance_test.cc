@@ -1,5 +1,5 @@
 // dm_control's rewards.tolerance against values computed by hand from its definition
-// (HUMANOID_BENCH.md §3.1; dm_control/utils/rewards.py).
+// (docs/humanoid_bench.md §9; dm_control/utils/rewards.py).
 #include "actors/sim/tolerance.h"
 
 #include <gtest/gtest.h>
@@ -31,7 +31,8 @@ TEST(ToleranceTest, ZeroMarginIsAHardIndicator) {
 }
 
 TEST(ToleranceTest, GaussianIsValueAtMarginToTheSquaredDistance) {
-  // §3.1: gaussian S(x, v) = v^(x^2); with v = 0.1 one margin away gives 0.1, two give 1e-4.
+  // docs/humanoid_bench.md §9: gaussian S(x, v) = v^(x^2); with v = 0.1 one margin away gives
+  // 0.1, two give 1e-4.
   const Tolerance tol({0, 0, 2});
   EXPECT_NEAR(tol(2), 0.1, kEps);
   EXPECT_NEAR(tol(-4), 1e-4, kEps);
@@ -45,7 +46,7 @@ TEST(ToleranceTest, DistanceIsMeasuredFromTheNearestBound) {
 }
 
 TEST(ToleranceTest, LinearFallsToValueAtMarginAndIsZeroBeyondItsSupport) {
-  // §3.1: linear, s = 1 - v: 1 - x s for |x s| < 1.
+  // docs/humanoid_bench.md §9: linear, s = 1 - v: 1 - x s for |x s| < 1.
   const Tolerance upright({0.9, kInf, 1.9, Sigmoid::kLinear, 0});  // HB torso upright
   EXPECT_NEAR(upright(0.0), 1 - 0.9 / 1.9, kEps);
   EXPECT_NEAR(upright(-1.0), 0.0, kEps);  // (1 + zz) / 1.9 = 0
@@ -56,7 +57,8 @@ TEST(ToleranceTest, LinearFallsToValueAtMarginAndIsZeroBeyondItsSupport) {
 }
 
 TEST(ToleranceTest, QuadraticIsOneMinusTheScaledSquare) {
-  // §3.1: quadratic, s = sqrt(1 - v): 1 - (x s)^2 for |x s| < 1 (HB small_control with v = 0).
+  // docs/humanoid_bench.md §9: quadratic, s = sqrt(1 - v): 1 - (x s)^2 for |x s| < 1 (HB's
+  // small_control with v = 0).
   const Tolerance tol({0, 0, 10, Sigmoid::kQuadratic, 0});
   EXPECT_NEAR(tol(3), 1 - 0.09, kEps);
   EXPECT_NEAR(tol(-5), 0.75, kEps);

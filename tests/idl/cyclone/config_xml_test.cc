@@ -58,7 +58,7 @@ TEST(ConfigXmlTest, TraceFileNamesMustNotBreakTheXml) {
   EXPECT_THROW(MakeConfigXml(TransportConfig{}, options), TransportError);
 }
 
-// Cyclone itself reports what it made of the XML (DDS.md §2: "the way to check an XML file").
+// Cyclone itself reports what it made of the XML: how to check a setting (docs/transport.md §9).
 TEST(ConfigXmlTest, CycloneAppliesEveryGeneratedSetting) {
   const auto trace = std::filesystem::temp_directory_path() /
                      ("flam_config_xml_test." + std::to_string(getpid()) + ".log");

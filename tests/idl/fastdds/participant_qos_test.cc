@@ -26,7 +26,7 @@ TEST(ParticipantQosTest, UsesOnlyUdpWithLargeBuffersAndNoSharedMemory) {
   const auto qos = MakeParticipantQos(TransportConfig{});
   EXPECT_FALSE(qos.transport().use_builtin_transports);
   const auto& udp = OnlyUdpTransport(qos);
-  EXPECT_EQ(udp.sendBufferSize, 4u << 20);  // DDS.md §2: 4 MB
+  EXPECT_EQ(udp.sendBufferSize, 4u << 20);  // docs/transport.md §9: 4 MB
   EXPECT_EQ(udp.receiveBufferSize, 4u << 20);
   EXPECT_EQ(udp.maxMessageSize, 65500u);
   EXPECT_EQ(udp.maxInitialPeersRange, 64u);  // default 4 finds only four processes per host
@@ -94,7 +94,8 @@ TEST(ParticipantQosTest, ADiscoveryServerMakesTheParticipantItsClient) {
   const auto& server = discovery.m_DiscoveryServers.front();
   std::ostringstream prefix;
   prefix << server.guidPrefix;
-  EXPECT_EQ(prefix.str(), "44.53.00.5f.45.50.52.4f.53.49.4d.41");  // DDS.md §4, server id 0
+  // Server id 0's prefix, docs/transport.md §11.
+  EXPECT_EQ(prefix.str(), "44.53.00.5f.45.50.52.4f.53.49.4d.41");
   ASSERT_EQ(server.metatrafficUnicastLocatorList.size(), 1u);
   const rtps::Locator_t locator = *server.metatrafficUnicastLocatorList.begin();
   EXPECT_EQ(rtps::IPLocator::ip_to_string(locator), "10.200.0.1");

@@ -39,9 +39,8 @@ TEST(FlamEpisodeLabelerTest, LabelsSegmentsAsTheRewardServiceWouldWithEquationSe
   constexpr int kSeg = 25;
   ASSERT_GT(steps, 2 * kSeg) << "the episode must span three segments";
   FlamRewardSettings settings;
-  settings.segment_steps = kSeg;
   settings.lambda = -1;  // the task's: 1 for stand (paper Table I)
-  FlamEpisodeLabeler labeler(settings, "h1-stand-v0", /*run_seed=*/9);
+  FlamEpisodeLabeler labeler(settings, "h1-stand-v0", kSeg, /*run_seed=*/9);
   EXPECT_EQ(labeler.params().lambda, 1.0);
   std::vector<float> reward(static_cast<size_t>(steps));
   const double stab_return = labeler.Label(4, e.poses, e.task_reward, reward);
@@ -77,13 +76,13 @@ TEST(FlamEpisodeLabelerTest, LambdaZeroKeepsTheTaskRewardExactlyAndStillMeasures
   const Episode e = ZeroActionEpisode();
   FlamRewardSettings settings;
   settings.lambda = 0;
-  FlamEpisodeLabeler labeler(settings, "h1-stand-v0", 9);
+  FlamEpisodeLabeler labeler(settings, "h1-stand-v0", 145, 9);
   std::vector<float> reward(e.task_reward.size());
   const double stab_return = labeler.Label(0, e.poses, e.task_reward, reward);
   EXPECT_EQ(reward, e.task_reward);
   FlamRewardSettings flam = settings;
   flam.lambda = 1;
-  FlamEpisodeLabeler with_lambda(flam, "h1-stand-v0", 9);
+  FlamEpisodeLabeler with_lambda(flam, "h1-stand-v0", 145, 9);
   std::vector<float> flam_reward(e.task_reward.size());
   EXPECT_DOUBLE_EQ(with_lambda.Label(0, e.poses, e.task_reward, flam_reward), stab_return);
 }
@@ -91,7 +90,12 @@ TEST(FlamEpisodeLabelerTest, LambdaZeroKeepsTheTaskRewardExactlyAndStillMeasures
 TEST(FlamEpisodeLabelerTest, ATaskWithoutEquationSevenConstantsIsAConfigError) {
   FlamRewardSettings settings;
   settings.lambda = -1;
-  EXPECT_THROW(FlamEpisodeLabeler(settings, "dmc-cartpole-swingup-v0", 1), common::ConfigError);
+  EXPECT_THROW(FlamEpisodeLabeler(settings, "dmc-cartpole-swingup-v0", 145, 1),
+               common::ConfigError);
+  // The default lambda (the task's) is 0 there: flam-train-local trains it on R_T alone.
+  EXPECT_EQ(EffectiveLambda(settings.lambda, "dmc-cartpole-swingup-v0"), 0.0);
+  EXPECT_EQ(EffectiveLambda(settings.lambda, "h1hand-crawl-v0"), 0.5);
+  EXPECT_EQ(EffectiveLambda(0.25, "h1hand-crawl-v0"), 0.25);
 }
 
 TEST(FlamEpisodeLabelerTest, LeIsAThousandForEveryTaskAsInTheRewardService) {
@@ -100,7 +104,7 @@ TEST(FlamEpisodeLabelerTest, LeIsAThousandForEveryTaskAsInTheRewardService) {
   FlamRewardSettings settings;
   settings.lambda = -1;
   for (const char* task : {"h1hand-push-v0", "h1hand-basketball-v0", "h1-walk-v0"}) {
-    FlamEpisodeLabeler labeler(settings, task, 1);
+    FlamEpisodeLabeler labeler(settings, task, 145, 1);
     EXPECT_EQ(labeler.params().max_episode_length, common::kEq7EpisodeLength) << task;
     EXPECT_EQ(common::kEq7EpisodeLength, 1000);
   }

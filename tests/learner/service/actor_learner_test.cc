@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/idl/child_process.h"
+#include "common/child_process.h"
 #include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
 #include "tests/learner/service/test_dir.h"
@@ -53,7 +53,7 @@ TEST(ActorLearnerTest, UpdatesRunAndTheActorsWeightsVersionRises) {
   learner_argv.insert(learner_argv.end(), common.begin(), common.end());
   const auto tiny = testing::TinyAgentArgs();
   learner_argv.insert(learner_argv.end(), tiny.begin(), tiny.end());
-  transport::testing::ChildProcess learner(learner_argv);
+  common::ChildProcess learner(learner_argv);
   std::vector<std::string> actor_argv = {FLAM_ACTOR_EXE,
                                          "--actor-id",
                                          "1",
@@ -66,7 +66,7 @@ TEST(ActorLearnerTest, UpdatesRunAndTheActorsWeightsVersionRises) {
                                          "--set",
                                          "actor.wait_for_readers=1"};
   actor_argv.insert(actor_argv.end(), common.begin(), common.end());
-  transport::testing::ChildProcess actor(actor_argv);
+  common::ChildProcess actor(actor_argv);
 
   const auto trained = watcher.WaitFor(
       "learner", 0, [](const auto& s) { return MetricOf(s, "updates") > 500.0; }, kWait);

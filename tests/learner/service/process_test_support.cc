@@ -1,6 +1,7 @@
 #include "tests/learner/service/process_test_support.h"
 
 #include "common/config.h"
+#include "idl/labelled_segment.h"
 #include "learner/tdmpc2/agent.h"
 
 namespace flam::testing {
@@ -78,29 +79,14 @@ std::optional<msg::ProcessStatus> StatusWatcher::WaitFor(
 }
 
 msg::LabelledSegment LabelAsTaskReward(const msg::TrajectorySegment& s) {
-  msg::LabelledSegment o;
-  o.actor_id(s.actor_id());
-  o.header(s.header());
-  o.segment_send_time_ns(s.header().send_time_ns());
-  o.env_index(s.env_index());
-  o.n_steps(s.n_steps());
-  o.obs_dim(s.obs_dim());
-  o.action_dim(s.action_dim());
-  o.last_in_episode(s.last_in_episode());
-  o.terminated(s.terminated());
-  o.truncated(s.truncated());
-  o.eval(s.eval());
-  o.lambda(0.0f);
-  o.expected_return(750.0f);
-  o.max_episode_length(1000.0f);
-  o.prior_version("fake-labeller");
-  o.obs(s.obs());
-  o.action(s.action());
-  o.task_reward(s.task_reward());
-  o.stab_reward(std::vector<float>(s.n_steps(), 0.0f));
-  o.reward(s.task_reward());
-  o.similar_joints(std::vector<uint8_t>(s.n_steps(), 0));
-  return o;
+  msg::TrajectorySegment copy = s;
+  return msg::LabelledFrom(std::move(copy), {.stab_reward = std::vector<float>(s.n_steps(), 0.0f),
+                                             .reward = s.task_reward(),
+                                             .similar_joints = std::vector<uint8_t>(s.n_steps(), 0),
+                                             .lambda = 0.0f,
+                                             .expected_return = 750.0f,
+                                             .max_episode_length = 1000.0f,
+                                             .prior_version = "fake-labeller"});
 }
 
 FakeLabeller::FakeLabeller(const std::shared_ptr<transport::Participant>& participant)

@@ -48,7 +48,7 @@ TEST(UpdateScheduleTest, RejectsAnEmptySeedPhaseOrANonPositiveRatio) {
 }
 
 TEST(SeedStepsTest, FollowsTheReferenceUnlessConfigured) {
-  EXPECT_EQ(SeedSteps(0, 1000), 5000);  // TDMPC2.md §2: 5000 for T = 1000
+  EXPECT_EQ(SeedSteps(0, 1000), 5000);  // docs/tdmpc2.md §5: 5000 for T = 1000
   EXPECT_EQ(SeedSteps(0, 100), 1000);   // max(1000, 5 x 100)
   EXPECT_EQ(SeedSteps(64, 1000), 64);
 }

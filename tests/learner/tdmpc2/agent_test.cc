@@ -77,7 +77,7 @@ ExportedPolicy WithTensors(ExportedPolicy w, const std::map<std::string, torch::
   return w;
 }
 
-// --- An independent forward pass, written from TDMPC2.md §1 with elementary torch ops. ---------
+// --- An independent forward pass, written from docs/tdmpc2.md §1 with elementary torch ops. ----
 
 struct Net {
   std::map<std::string, torch::Tensor> p;
@@ -157,7 +157,7 @@ torch::Tensor Decode(const torch::Tensor& logits) {
 TEST(AgentTest, LearnableParameterCountsOfThe5MModelMatchTheReference) {
   TdMpc2Config c;  // model_size 5
   c.threads = 1;
-  // TDMPC2.md §4: 5,246,680 (obs 151, action 61) and 5,027,460 (obs 51, action 19).
+  // docs/tdmpc2.md §2: 5,246,680 (obs 151, action 61) and 5,027,460 (obs 51, action 19).
   EXPECT_EQ(Agent(c, {151, 61, 1000}, 1).num_parameters(), 5'246'680);
   EXPECT_EQ(Agent(c, {51, 19, 1000}, 1).num_parameters(), 5'027'460);
 }

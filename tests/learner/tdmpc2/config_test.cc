@@ -9,7 +9,7 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(ConfigTest, TheDefaultsAreTheReferenceConfig) {
-  // TDMPC2.md §2-3 (tdmpc2/config.yaml).
+  // docs/tdmpc2.md §7 (tdmpc2/config.yaml).
   const TdMpc2Config c;
   EXPECT_EQ(c.model_size, "5");
   EXPECT_EQ(c.batch_size, 256);
@@ -30,7 +30,7 @@ TEST(ConfigTest, TheDefaultsAreTheReferenceConfig) {
 
 TEST(ConfigTest, ModelSizesResolveToTheReferenceTable) {
   TdMpc2Config c;
-  // TDMPC2.md §1 "Model sizes".
+  // docs/tdmpc2.md §2.
   c.model_size = "1";
   ModelDims d = ResolveModelDims(c, 51, 19);
   EXPECT_EQ(d.enc_dim, 256);
@@ -66,7 +66,7 @@ TEST(ConfigTest, ExplicitDimsOverrideTheSizeAndCustomNeedsThemAll) {
 
 TEST(ConfigTest, DiscountHeuristicFollowsEpisodeLength) {
   const TdMpc2Config c;
-  // TDMPC2.md §2 "Discount heuristic".
+  // docs/tdmpc2.md §4, the discount heuristic.
   EXPECT_NEAR(DiscountFor(c, 1000), 0.995, 1e-12);
   EXPECT_NEAR(DiscountFor(c, 500), 0.99, 1e-12);
   EXPECT_NEAR(DiscountFor(c, 100), 0.95, 1e-12);
@@ -77,7 +77,7 @@ TEST(ConfigTest, DiscountHeuristicFollowsEpisodeLength) {
 
 TEST(ConfigTest, LargeActionSpacesGetTwoMoreIterations) {
   const TdMpc2Config c;
-  // TDMPC2.md §3: 8 for h1hand (A = 61), 6 for h1 (A = 19).
+  // docs/tdmpc2.md §6: 8 for h1hand (A = 61), 6 for h1 (A = 19).
   EXPECT_EQ(PlanningIterations(c, 61), 8);
   EXPECT_EQ(PlanningIterations(c, 19), 6);
   EXPECT_EQ(PlanningIterations(c, 20), 8);

@@ -31,7 +31,7 @@ struct SizeCase {
 };
 
 TEST(WorldModelTest, LearnableParameterCountsMatchTheReferenceForEverySize) {
-  // TDMPC2.md §4 "Other sizes (total learnable; no task embedding)". Counted on the meta device,
+  // docs/tdmpc2.md §2 (learnable parameters, no task embedding). Counted on the meta device,
   // where no memory is allocated.
   const SizeCase cases[] = {{"1", 1'373'993, 1'251'541},
                             {"5", 5'246'680, 5'027'460},
@@ -45,7 +45,7 @@ TEST(WorldModelTest, LearnableParameterCountsMatchTheReferenceForEverySize) {
 }
 
 TEST(WorldModelTest, ComponentCountsOfThe5MModelMatchTheReferenceBreakdown) {
-  // TDMPC2.md §4, 5M table, h1hand row.
+  // docs/tdmpc2.md §2: the 5M model on h1hand, per network.
   const WorldModel m(Dims("5", 151, 61), torch::kMeta);
   EXPECT_EQ(Count(m.encoder()), 172'032);
   EXPECT_EQ(Count(m.dynamics()), 822'272);

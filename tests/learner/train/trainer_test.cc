@@ -56,13 +56,13 @@ TrainLocalConfig TinyConfig(const std::filesystem::path& dir, int64_t steps) {
   a.num_elites = 4;
   a.num_pi_trajs = 2;
   a.iterations = 2;
-  c.task = "point-mass";
+  c.run.task = "point-mass";
   c.steps = steps;
   c.seed_steps = 40;
   c.eval_freq = 50;
   c.eval_episodes = 1;
   c.buffer_size = 10000;
-  c.seed = 3;
+  c.run.seed = 3;
   c.work_dir = dir.string();
   c.progress_interval = 1e6;
   return c;

@@ -1,4 +1,4 @@
-#include "tests/idl/child_process.h"
+#include "common/child_process.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -14,7 +14,7 @@
 
 extern char** environ;
 
-namespace flam::transport::testing {
+namespace flam::common {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -27,20 +27,37 @@ int RemainingMs(Clock::time_point deadline) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
+  Start(argv, nullptr, LogMode::kTruncate);
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                           LogMode mode) {
+  Start(argv, &log, mode);
+}
+
+void ChildProcess::Start(const std::vector<std::string>& argv, const std::filesystem::path* log,
+                         LogMode mode) {
+  if (argv.empty()) throw std::runtime_error("ChildProcess: no program to start");
+  int fds[2] = {-1, -1};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  if (log == nullptr) {
+    if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  } else {
+    const int flags = O_WRONLY | O_CREAT | (mode == LogMode::kAppend ? O_APPEND : O_TRUNC);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log->c_str(), flags, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
+  if (fds[1] >= 0) close(fds[1]);
   if (rc != 0) {
-    close(fds[0]);
+    if (fds[0] >= 0) close(fds[0]);
     throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
   }
   stdout_fd_ = fds[0];
@@ -60,6 +77,7 @@ ChildProcess::~ChildProcess() {
 }
 
 std::optional<std::string> ChildProcess::ReadLine(std::chrono::milliseconds timeout) {
+  if (stdout_fd_ < 0) return std::nullopt;  // stdout goes to a log file
   const auto deadline = Clock::now() + timeout;
   while (true) {
     const size_t nl = buffer_.find('\n');
@@ -106,8 +124,12 @@ std::optional<int> ChildProcess::Wait(std::chrono::milliseconds timeout) {
 }
 
 std::optional<int> ChildProcess::Terminate(std::chrono::milliseconds timeout) {
-  if (!status_) kill(pid_, SIGTERM);
+  Signal(SIGTERM);
   return Wait(timeout);
 }
 
-}  // namespace flam::transport::testing
+void ChildProcess::Signal(int signal) {
+  if (!status_) kill(pid_, signal);
+}
+
+}  // namespace flam::common

@@ -8,14 +8,14 @@
 #include <numbers>
 #include <string>
 
-#include "tiny_prior.h"
+#include "tests/reward_service/tiny_prior.h"
 
 namespace flam::reward {
 namespace {
 
 // Kinematic H1 trajectories (rows of the robot pose layout at 50 Hz). The standing pose is
 // upright with slightly bent knees (40% of the Humanoid-Bench keyframe's hip -0.4 / knee 0.8 /
-// ankle -0.4, HUMANOID_BENCH.md §3.5) and the arms hanging (elbow 1.57 rad turns the H1 forearm
+// ankle -0.4, docs/humanoid_bench.md §8) and the arms hanging (elbow 1.57 rad turns the H1 forearm
 // from forward to down).
 std::vector<float> Upright(double z = 1.01) {
   std::vector<float> q(msg::kRobotPoseDim, 0.0f);

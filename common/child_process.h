@@ -1,22 +1,28 @@
-// A child process for multi-process transport tests: started with posix_spawn (never fork after DDS
-// threads exist), its stdout read line by line with a timeout, its exit awaited with a timeout
-// (pidfd + poll: no sleep loops). Killed and reaped on destruction if still running.
+// A child process for the multi-process tests and the benchmarks' orchestrators: started with
+// posix_spawn (never fork after DDS threads exist), its stdout either read line by line with a
+// timeout or written with its stderr to a log file, its exit awaited with a timeout (pidfd + poll:
+// no sleep loops). Killed and reaped on destruction if still running.
 #pragma once
 
 #include <sys/types.h>
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace flam::transport::testing {
+namespace flam::common {
 
 class ChildProcess {
  public:
-  // Starts argv[0] (a path) with the given arguments; stderr is inherited. Throws
-  // std::runtime_error.
+  // Starts argv[0] (a path) with the given arguments, its stdout piped to ReadLine; stderr is
+  // inherited. Throws std::runtime_error.
   explicit ChildProcess(const std::vector<std::string>& argv);
+  // The same with stdout and stderr written to `log` (appended to, or truncated first).
+  enum class LogMode { kTruncate, kAppend };
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log,
+               LogMode mode = LogMode::kTruncate);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -30,8 +36,14 @@ class ChildProcess {
   std::optional<int> Wait(std::chrono::milliseconds timeout);
   // Sends SIGTERM and waits for the exit status (nullopt on timeout).
   std::optional<int> Terminate(std::chrono::milliseconds timeout);
+  // Sends `signal` unless the child has been reaped.
+  void Signal(int signal);
+
+  pid_t pid() const { return pid_; }
 
  private:
+  void Start(const std::vector<std::string>& argv, const std::filesystem::path* log, LogMode mode);
+
   pid_t pid_ = -1;
   int pidfd_ = -1;
   int stdout_fd_ = -1;
@@ -39,4 +51,4 @@ class ChildProcess {
   std::optional<int> status_;
 };
 
-}  // namespace flam::transport::testing
+}  // namespace flam::common

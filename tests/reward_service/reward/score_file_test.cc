@@ -8,8 +8,8 @@
 
 #include "common/csv.h"
 #include "common/segment_file.h"
-#include "test_util.h"
-#include "tiny_prior.h"
+#include "tests/reward_service/test_util.h"
+#include "tests/reward_service/tiny_prior.h"
 
 namespace flam::reward {
 namespace {

@@ -1,11 +1,12 @@
-// Embedded bitmap font for plot text: printable ASCII in 6x10 px cells (a 5 px wide glyph plus one
-// column of spacing; row 0 is blank, rows 1-7 hold capitals and digits, rows 8-9 descenders).
+// Embedded bitmap font for captions and labels drawn on frames (render/canvas.h): printable ASCII
+// in 6x10 px cells (a 5 px wide glyph plus one column of spacing; row 0 is blank, rows 1-7 hold
+// capitals and digits, rows 8-9 descenders).
 #pragma once
 
 #include <array>
 #include <cstdint>
 
-namespace flam::common {
+namespace flam::render {
 
 inline constexpr int kGlyphCellWidth = 6;
 inline constexpr int kGlyphCellHeight = 10;
@@ -14,4 +15,4 @@ inline constexpr int kGlyphCellHeight = 10;
 // ASCII (32-126) get the glyph of '?'.
 const std::array<std::uint8_t, kGlyphCellHeight>& Glyph(char c);
 
-}  // namespace flam::common
+}  // namespace flam::render

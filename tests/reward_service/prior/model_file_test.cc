@@ -6,7 +6,7 @@
 
 #include "common/data_path.h"
 #include "reward_service/prior/motion_prior.h"
-#include "tiny_prior.h"
+#include "tests/reward_service/tiny_prior.h"
 
 namespace flam::reward {
 namespace {

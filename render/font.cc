@@ -1,6 +1,6 @@
-#include "common/font.h"
+#include "render/font.h"
 
-namespace flam::common {
+namespace flam::render {
 namespace {
 
 // One entry per character from ' ' (32) to '~' (126).
@@ -109,4 +109,4 @@ const std::array<std::uint8_t, kGlyphCellHeight>& Glyph(char c) {
   return kGlyphs[code >= 32 && code <= 126 ? code - 32 : '?' - 32];
 }
 
-}  // namespace flam::common
+}  // namespace flam::render

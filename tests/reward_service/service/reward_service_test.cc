@@ -10,7 +10,7 @@
 #include "common/shutdown.h"
 #include "idl/status_names.h"
 #include "reward_service/reward/segment_labeler.h"
-#include "tiny_prior.h"
+#include "tests/reward_service/tiny_prior.h"
 
 namespace flam::reward {
 namespace {

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "reward_service/motion/bvh.h"
-#include "test_util.h"
+#include "tests/reward_service/test_util.h"
 
 namespace flam::reward {
 namespace {

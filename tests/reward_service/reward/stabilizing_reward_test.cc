@@ -25,9 +25,6 @@ TEST(StabilizingReward, DefaultsAreThePapersTableI) {
   EXPECT_EQ(c.joint_reward, 0.1);
   EXPECT_EQ(c.joint_threshold, 0.1);
   EXPECT_EQ(c.similarity_threshold, 1.5);
-  EXPECT_EQ(c.max_episode_length, 1000);
-  EXPECT_EQ(c.q_locomotion, 750);
-  EXPECT_EQ(c.q_manipulation, 350);
 }
 
 TEST(StabilizingReward, JointDistanceAddsSixDRotationAndScaledPosition) {
@@ -137,32 +134,33 @@ TEST(StabilizingReward, OfficialQuirksScoreTheRightArmAgainstZero) {
 }
 
 TEST(StabilizingReward, CombinedRewardFollowsEquationSeven) {
-  const RewardConfig c;
+  // paper §IV-A: lambda 1 (0.5 for crawl and sit), q 750 (locomotion) / 350 (manipulation),
+  // l_e 1000.
   TaskRewardParams p;
-  ASSERT_TRUE(LookupTask(c, "h1hand-walk-v0", p));
+  ASSERT_TRUE(LookupTask("h1hand-walk-v0", p));
+  EXPECT_EQ(p.max_episode_length, 1000);
   EXPECT_EQ(p.lambda, 1.0);
   EXPECT_EQ(p.q, 750);
   EXPECT_NEAR(CombinedReward(2.0, p, 1.7), 2.0 + 1.0 * 750 / 1000 * 1.7, 1e-12);
   EXPECT_EQ(CombinedReward(2.0, p, 0.0), 2.0);
-  ASSERT_TRUE(LookupTask(c, "h1hand-crawl-v0", p));  // §IV-A: 0.5 for crawl and sit
+  ASSERT_TRUE(LookupTask("h1hand-crawl-v0", p));
   EXPECT_EQ(p.lambda, 0.5);
-  ASSERT_TRUE(LookupTask(c, "h1-sit_hard-v0", p));
+  ASSERT_TRUE(LookupTask("h1-sit_hard-v0", p));
   EXPECT_EQ(p.lambda, 0.5);
-  ASSERT_TRUE(LookupTask(c, "h1hand-push-v0", p));
+  ASSERT_TRUE(LookupTask("h1hand-push-v0", p));
   EXPECT_EQ(p.q, 350);
   EXPECT_EQ(p.lambda, 1.0);
   EXPECT_NEAR(CombinedReward(-1.0, p, 2.0), -1.0 + 350.0 / 1000 * 2.0, 1e-12);
-  EXPECT_FALSE(LookupTask(c, "h1-juggle-v0", p));
-  EXPECT_EQ(TaskName("h1hand-sit_simple-v0"), "sit_simple");
+  EXPECT_FALSE(LookupTask("h1-juggle-v0", p));
+  EXPECT_FALSE(LookupTask("dmc-cartpole-swingup-v0", p));  // no stabilizing reward
 }
 
 TEST(StabilizingReward, ConstantsComeFromConfig) {
   RewardConfig c;
-  common::LoadConfigFromString(c, "similarity_threshold: 2.0\nreduced_lambda_tasks: [walk]\n");
+  common::LoadConfigFromString(c, "similarity_threshold: 2.0\n");
   EXPECT_EQ(StabilizingReward(c, 1.9), 0.0);
-  TaskRewardParams p;
-  ASSERT_TRUE(LookupTask(c, "h1-walk-v0", p));
-  EXPECT_EQ(p.lambda, 0.5);
+  // Eq. 7's constants are the task catalogue's, not a config's.
+  EXPECT_THROW(common::LoadConfigFromString(c, "lambda_reduced: 0.2\n"), common::ConfigError);
   EXPECT_THROW(common::LoadConfigFromString(c, "joint_treshold: 0.2\n"), common::ConfigError);
   EXPECT_THROW(common::LoadConfigFromString(c, "distance: angles\n"), common::ConfigError);
 }

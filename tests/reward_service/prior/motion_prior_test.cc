@@ -11,8 +11,8 @@
 #include "reward_service/prior/dataset.h"
 #include "reward_service/reward/separation.h"
 #include "reward_service/service/reward_config.h"
-#include "test_util.h"
-#include "tiny_prior.h"
+#include "tests/reward_service/test_util.h"
+#include "tests/reward_service/tiny_prior.h"
 
 namespace flam::reward {
 namespace {

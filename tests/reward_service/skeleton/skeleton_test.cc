@@ -8,7 +8,7 @@ namespace flam::reward {
 namespace {
 
 TEST(Skeleton, HasTheSmplxBodyJointsInOrderWithTheirParents) {
-  // MOTION_PRIOR.md §3.1
+  // docs/motion_prior.md §3
   const std::array<int, kNumJoints> smplx = {-1, 0, 0, 0, 1,  2,  3,  4,  5,  6,  7,
                                              8,  9, 9, 9, 12, 13, 14, 16, 17, 18, 19};
   EXPECT_EQ(kParents, smplx);
@@ -30,7 +30,7 @@ TEST(Skeleton, ForwardKinematicsAtRestGivesTheRestPositions) {
     EXPECT_NEAR(Norm(s.position[j] - sk.rest_positions()[j]), 0, 1e-12) << kJointNames[j];
     EXPECT_NEAR(RotationAngleBetween(s.global[j], Mat3::Identity()), 0, 1e-12);
   }
-  // MOTION_PRIOR.md §3.3 at H = 1.70: pelvis 0.9945 m, thigh 0.4165 m, upper arm 0.3162 m.
+  // docs/motion_prior.md §4 at H = 1.70: pelvis 0.9945 m, thigh 0.4165 m, upper arm 0.3162 m.
   EXPECT_NEAR(s.position[kPelvis].z, 0.9945, 1e-4);
   EXPECT_NEAR(sk.BoneLength(kLeftKnee), 0.4165, 1e-4);
   EXPECT_NEAR(sk.BoneLength(kLeftElbow), 0.3162, 1e-4);

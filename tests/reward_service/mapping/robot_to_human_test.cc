@@ -11,7 +11,7 @@
 
 #include "reward_service/mapping/human_to_robot.h"
 #include "reward_service/motion/retarget.h"
-#include "test_util.h"
+#include "tests/reward_service/test_util.h"
 
 namespace flam::reward {
 namespace {
@@ -50,7 +50,7 @@ TEST(RobotToHuman, TableFollowsTheRobotPoseLayout) {
 }
 
 TEST(RobotToHuman, TheH1KeyframeMapsToAnUprightHuman) {
-  // HUMANOID_BENCH.md §3.5: base (0, 0, 0.98); hip_pitch -0.4, knee 0.8, ankle -0.4.
+  // docs/humanoid_bench.md §8: base (0, 0, 0.98); hip_pitch -0.4, knee 0.8, ankle -0.4.
   auto q = ZeroPose(0.98);
   for (auto side : {"left", "right"}) {
     Set(q, std::string(side) + "_hip_pitch", -0.4);

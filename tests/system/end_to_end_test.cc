@@ -38,7 +38,15 @@ bool Trained(const Snapshot& s, int64_t min_actor_version) {
          s.WeightsVersion("actor", 1) >= min_actor_version;
 }
 
-// The learner, the reward service and both actors, each alive, and nobody else counted alive.
+// The learner, the reward service and both actors alive, and nobody else counted alive.
+bool FourAlive(const Snapshot& s) {
+  return s.alive() == 4 && s.Alive("learner", 0) && s.Alive("reward", 0) && s.Alive("actor", 0) &&
+         s.Alive("actor", 1);
+}
+
+// The same, each named when missing. The snapshots it checks are taken by WaitFor until FourAlive
+// holds as well: one flam-top snapshot may miss a live process that a loaded host has not let it
+// discover yet; a process that died fails the wait instead.
 void ExpectTheRunsFourProcessesAlive(const Snapshot& s) {
   EXPECT_EQ(s.alive(), 4u) << s.Dump();
   for (const auto& [role, id] : {std::pair<std::string, uint32_t>{"learner", 0},
@@ -92,7 +100,8 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   const auto rising = run.WaitFor(
       4,
       [&](const Snapshot& s) {
-        return s.WeightsVersion("actor", 0) > v0 && s.WeightsVersion("actor", 1) > v1;
+        return s.WeightsVersion("actor", 0) > v0 && s.WeightsVersion("actor", 1) > v1 &&
+               FourAlive(s);
       },
       kWait, &last);
   ASSERT_TRUE(rising.has_value()) << "the actors' weights versions did not rise:\n" << last;
@@ -172,7 +181,7 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
       0,
       [&](const Snapshot& s) {
         return s.json().value("unknown_alive", 0) > 0 &&
-               s.json().value("unknown_dropped", 0) > 1000;
+               s.json().value("unknown_dropped", 0) > 1000 && FourAlive(s);
       },
       kWait, &last);
   spammer.join();
@@ -207,7 +216,8 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
   const auto after_flood = run.WaitFor(
       4,
       [&](const Snapshot& s) {
-        return s.WeightsVersion("learner", 0) > spammed->WeightsVersion("learner", 0);
+        return s.WeightsVersion("learner", 0) > spammed->WeightsVersion("learner", 0) &&
+               FourAlive(s);
       },
       kWait, &last);
   ASSERT_TRUE(after_flood.has_value()) << "the flood held the run back:\n" << last;

@@ -60,7 +60,6 @@ json SummarizeAndPlot(const SummaryOptions& o) {
   const bool complete = o.complete;
   std::map<std::string, double> success_bar;
   for (const auto& t : tasks) success_bar[t] = flam::tasks::FindTask(t).def->success_bar;
-  auto refs = o.references;
   // Summary and plot over the finished runs.
   json summary = {{"tasks", json::object()},
                   {"seeds", seeds},
@@ -166,12 +165,14 @@ json SummarizeAndPlot(const SummaryOptions& o) {
     for (const auto& sr : top.series) {
       for (double x : sr.x) max_step = std::max(max_step, x);
     }
-    for (const auto& ref : refs[task]) {
-      const ReferenceBand b = ref.band.Until(max_step);
-      top.series.push_back({.label = ref.label, .x = b.step, .y = b.mean});
-      top.bands.push_back({.label = ref.label, .x = b.step, .lo = b.min, .hi = b.max});
-      tj["references"][ref.label] = {
-          {"seeds", b.seeds}, {"step", b.step}, {"mean", b.mean}, {"min", b.min}, {"max", b.max}};
+    if (const auto it = o.references.find(task); it != o.references.end()) {
+      for (const auto& ref : it->second) {
+        const ReferenceBand b = ref.band.Until(max_step);
+        top.series.push_back({.label = ref.label, .x = b.step, .y = b.mean});
+        top.bands.push_back({.label = ref.label, .x = b.step, .lo = b.min, .hi = b.max});
+        tj["references"][ref.label] = {
+            {"seeds", b.seeds}, {"step", b.step}, {"mean", b.mean}, {"min", b.min}, {"max", b.max}};
+      }
     }
     if (tj["methods"].contains("flam") && tj["methods"].contains("tdmpc2")) {
       const auto& f = tj["methods"]["flam"];

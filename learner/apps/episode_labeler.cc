@@ -17,9 +17,9 @@ FlamEpisodeLabeler::FlamEpisodeLabeler(const FlamRewardSettings& settings,
   if (!reward::LookupTask(task_id, params_)) {
     throw common::ConfigError("task '" + task_id +
                               "' has no stabilizing reward (no Eq. 7 q in the task catalogue, "
-                              "tasks/catalogue.cc); train it with --lambda -1");
+                              "tasks/catalogue.cc); train it with --lambda 0");
   }
-  if (settings.lambda >= 0) params_.lambda = settings.lambda;
+  params_.lambda = EffectiveLambda(settings.lambda, task_id);
   prior_ = reward::MotionPrior::Load(settings.reward.prior);
   labeler_ = std::make_unique<reward::SegmentLabeler>(*prior_, settings.reward.equations);
 }

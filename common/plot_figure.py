@@ -10,6 +10,7 @@ on a spec as well. Exit status 3 means matplotlib is not installed (python3-matp
 import json
 import math
 import sys
+import textwrap
 
 
 def main(argv):
@@ -76,7 +77,8 @@ def main(argv):
         ax.grid(True, color="#e1e1e1", linewidth=0.8)
         ax.set_axisbelow(True)
     if spec["title"]:
-        fig.suptitle(spec["title"])
+        # Wrapped to the figure's width (about 8 px per character at the default size).
+        fig.suptitle(textwrap.fill(spec["title"], width=max(20, int(spec["width"] / 8))))
     handles = [
         Line2D([], [], color=e["color"], linewidth=e["width"] / 2)
         if e["width"] > 0

@@ -160,7 +160,11 @@ json SummarizeAndPlot(const SummaryOptions& o) {
     for (const auto& sr : bottom.series) {
       for (double y : sr.y) any_rs |= std::isfinite(y);
     }
-    if (!any_rs) bottom.title = "no R_S: " + task + " is not a robot task";
+    if (!any_rs) {
+      bottom.title = flam::tasks::FindTask(task).def->kind == flam::tasks::Kind::kControl
+                         ? "no R_S: " + task + " is not a robot task"
+                         : "no R_S logged (no train.csv with stab_return)";
+    }
     double max_step = 0;
     for (const auto& sr : top.series) {
       for (double x : sr.x) max_step = std::max(max_step, x);

@@ -43,8 +43,15 @@ if(FLAM_WITH_DDS)
   endif()
 endif()
 
-if(FLAM_WITH_SIM)
+if(FLAM_WITH_SIM OR FLAM_WITH_TORCH)
+  # Eigen: the simulator's tools and the reward service's rotations. Every project target zeroes a
+  # default-constructed Eigen matrix (reward_service/skeleton/rotation.h relies on it); one setting
+  # for all, so no two translation units see different Eigen inline functions.
   flam_require(Eigen3 libeigen3-dev)
+  add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_ZERO)
+endif()
+
+if(FLAM_WITH_SIM)
   # tinyxml2 is what MuJoCo 2.2.2 itself parses MJCF with; the asset loader patches XML with it.
   flam_require(tinyxml2 libtinyxml2-dev CONFIG)
   # Debian's mujoco::mujoco target lists /usr/include/libqhull_r/ (absent unless libqhull-dev is

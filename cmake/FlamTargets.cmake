@@ -40,13 +40,8 @@ function(flam_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # A sanitized build's runtime options are linked in (cmake/sanitizer_options.cc), not set here.
   set(env "FLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FLAM_SHARED_DIR=${FLAM_SHARED_DIR}")
-  if(FLAM_SANITIZE)
-    # Findings inside third-party libraries only: libtorch's generator leak (the suppressions file)
-    # and Fast DDS 2.9's sized deletes of its endpoints (new-delete-type-mismatch in ~RTPSReader).
-    list(APPEND env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan-suppressions.txt"
-         "ASAN_OPTIONS=new_delete_type_mismatch=0")
-  endif()
   include(GoogleTest)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60

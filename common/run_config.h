@@ -15,10 +15,10 @@
 namespace flam::common {
 
 struct RunSection {
-  std::string task = "h1-stand-v0";  // the run's task id (actors/sim/registry.h)
+  std::string task = "h1-stand-v0";  // the run's task id (tasks/catalogue.h)
   uint64_t seed = 1;                 // run seed: every random stream derives from it
   // l_s: transitions per segment (docs/architecture.md §2). Actors cut segments of this length (the
-  // last of an episode is shorter); every reader rejects a longer one (idl/transport/validation.h).
+  // last of an episode is shorter); every reader rejects a longer one (transport/validation.h).
   int segment_steps = 145;
   // The run's one learner: PolicyWeights.learner_id and its status id. Actors apply weights only
   // from this id.

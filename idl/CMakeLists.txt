@@ -1,4 +1,5 @@
-# idl/: the wire types generated from flam.idl, and the transport library over Fast DDS or Cyclone DDS.
+# idl/: the wire types generated from flam.idl (namespace flam::msg, the IDL module, which is also the
+# prefix of every DDS type name on the wire). The transport over them is in transport/.
 #
 # Both code generators run at build time into the build tree (never committed):
 #   <build>/idl/fastdds/  fastddsgen: the C++ message classes (flam::msg::...) and their PubSubTypes
@@ -48,42 +49,15 @@ flam_library(flam_msgs
     fastcdr
 )
 
-# flam_transport: typed writers/readers over either vendor, chosen at run time. Executables link it.
-flam_library(flam_transport
+# flam_wire_types: the generated DDS type support of both vendors (Fast DDS PubSubTypes, Cyclone
+# topic descriptors). Only transport/ links it; a generated file's rule lives in this directory, so
+# the library that compiles it does too.
+flam_library(flam_wire_types
   SOURCES
-    transport/transport.cc
-    transport/topics.cc
-    transport/validation.cc
-    transport/security.cc
-    transport/host_network.cc
-    transport/fastdds/participant_qos.cc
-    transport/fastdds/fastdds_backend.cc
-    transport/cyclone/config_xml.cc
-    transport/cyclone/convert.cc
-    transport/cyclone/cyclone_backend.cc
     ${FLAM_IDL_FASTDDS_DIR}/flamPubSubTypes.h
     ${FLAM_IDL_FASTDDS_DIR}/flamPubSubTypes.cxx
     ${FLAM_IDL_CYCLONE_DIR}/flam.h
     ${FLAM_IDL_CYCLONE_DIR}/flam.c
   DEPS
-    flam_msgs flam_common
-  PRIVATE_DEPS
-    fastrtps CycloneDDS::ddsc nlohmann_json::nlohmann_json
+    flam_msgs fastrtps CycloneDDS::ddsc
 )
-
-# Cyclone's DDS-Security plugins (Debian: libddsc0debian puts them in a folder of their own); the
-# Cyclone backend names them by path when transport.security.enable is set (docs/security.md).
-find_library(FLAM_CYCLONE_SECURITY_AUTH NAMES dds_security_auth PATH_SUFFIXES libddsc0debian)
-set(FLAM_CYCLONE_SECURITY_DIR "")
-if(FLAM_CYCLONE_SECURITY_AUTH)
-  get_filename_component(FLAM_CYCLONE_SECURITY_DIR ${FLAM_CYCLONE_SECURITY_AUTH} DIRECTORY)
-else()
-  message(STATUS "Cyclone DDS security plugins not found: secure runs need dds=fastdds")
-endif()
-set_property(SOURCE transport/cyclone/cyclone_backend.cc APPEND PROPERTY COMPILE_DEFINITIONS
-  FLAM_CYCLONE_SECURITY_DIR="${FLAM_CYCLONE_SECURITY_DIR}")
-
-# flam_status: the ProcessStatus publisher every process runs (idl/status/).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/status/CMakeLists.txt)
-  add_subdirectory(status)
-endif()

@@ -1,9 +1,9 @@
 # learner/: the TD-MPC2 library (world model, planner, replay buffer, updates, checkpoints, policy
-# export), the single-process trainer and its main. The DDS learner (flam-learner) is in
-# learner/service/, its main in learner/apps/ beside flam-train-local's.
+# export) and the trainer loop. The DDS learner (flam-learner) and its main are in learner/service/,
+# flam-train-local in learner/apps/.
 #
-# Only world_model.cc, planner.cc and agent.cc include <torch/torch.h> (about 20 s and 1.2 GB each to
-# compile); the public headers agent.h, policy.h, replay_buffer.h, config.h, runtime.h and train/*.h
+# Only world_model.cc, planner.cc, policy.cc and agent.cc include <torch/torch.h> (about 20 s and
+# 1.2 GB each to compile); the public headers agent.h, policy.h, replay_buffer.h, config.h, runtime.h and train/*.h
 # are plain C++.
 flam_library(flam_learner
   SOURCES
@@ -12,6 +12,7 @@ flam_library(flam_learner
     tdmpc2/mish_kernel.cc
     tdmpc2/model_spec.cc
     tdmpc2/planner.cc
+    tdmpc2/policy.cc
     tdmpc2/replay_buffer.cc
     tdmpc2/runtime.cc
     tdmpc2/world_model.cc

@@ -27,7 +27,7 @@ flam_library(flam_reward
     reward/stabilizing_reward.cc
     reward/window_scorer.cc
   DEPS
-    flam_common flam_tasks ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
+    flam_common flam_tasks Eigen3::Eigen ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
 )
 target_include_directories(flam_reward PUBLIC ${TORCH_INCLUDE_DIRS})
 

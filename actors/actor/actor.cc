@@ -19,11 +19,11 @@
 #include "common/seed.h"
 #include "common/shutdown.h"
 #include "common/statistics.h"
-#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "learner/tdmpc2/runtime.h"
 #include "render/episode/episode_recorder.h"
 #include "render/episode/episode_video.h"
+#include "transport/status/status_publisher.h"
 
 namespace flam::actor {
 namespace names = msg::status;

@@ -26,7 +26,7 @@
 
 #include "actors/actor/actor_config.h"
 #include "common/metrics.h"
-#include "idl/transport/transport.h"
+#include "transport/transport.h"
 
 namespace flam::actor {
 

@@ -7,7 +7,7 @@
 
 #include "common/config.h"
 #include "common/run_config.h"
-#include "idl/transport/transport.h"
+#include "transport/transport.h"
 
 namespace flam::actor {
 

@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "idl/transport/transport.h"
 #include "learner/tdmpc2/policy.h"
+#include "transport/transport.h"
 
 namespace flam::actor {
 

@@ -1,7 +1,7 @@
 // The environment API every consumer of the simulation codes against (actor, single-process
 // trainer, flam-env, benchmarks): a spec kept apart from stepping, Reset(seed), Step(action), the
-// robot pose in the wire layout of idl/robot_pose.h, and a registry of task ids
-// (actors/sim/registry.h).
+// robot pose in the wire layout of idl/robot_pose.h, and MakeEnv for a task id of the catalogue
+// (tasks/catalogue.h; actors/sim/registry.h builds the env).
 //
 //   auto env = flam::sim::MakeEnv("h1-walk-v0");          // throws EnvError on a bad id or asset
 //   std::span<const float> obs = env->Reset(seed);

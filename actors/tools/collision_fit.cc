@@ -15,7 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace flam::sim::tools {
+namespace flam::tools {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -486,4 +486,4 @@ std::string RefitModel(const std::string& model_text,
   return text;
 }
 
-}  // namespace flam::sim::tools
+}  // namespace flam::tools

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace flam::sim::tools {
+namespace flam::tools {
 
 // Vertices of an STL file (binary or ASCII; a binary file may also start with "solid"), one row per
 // triangle corner. Throws std::runtime_error naming the file when it is missing or malformed.
@@ -64,4 +64,4 @@ std::string ToMjcf(const Primitive& p, std::string_view geom_class = "collision"
 std::string RefitModel(const std::string& model_text,
                        const std::vector<std::filesystem::path>& mesh_dirs, std::ostream& report);
 
-}  // namespace flam::sim::tools
+}  // namespace flam::tools

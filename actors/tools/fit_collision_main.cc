@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     std::ifstream in(model_path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::vector<std::filesystem::path> dirs(mesh_dirs.begin(), mesh_dirs.end());
-    const std::string out = flam::sim::tools::RefitModel(text, dirs, std::cerr);
+    const std::string out = flam::tools::RefitModel(text, dirs, std::cerr);
     if (check) {
       if (out != text) {
         std::cerr << model_path << " differs from the fit; run with --write\n";

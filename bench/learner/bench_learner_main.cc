@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app("flam-bench-learner: TD-MPC2 update and planning cost vs raw GEMMs (JSON)");
-  flam::learner::LearnerBenchOptions o;
+  flam::bench::LearnerBenchOptions o;
   app.add_option("--robots", o.robots, "h1 (obs 51, action 19) and/or h1hand (obs 151, action 61)")
       ->check(CLI::IsMember({"h1", "h1hand"}));
   app.add_option("--threads", o.threads, "torch thread counts to run")->check(CLI::Range(1, 1024));
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     flam::common::InitLogging("flam-bench-learner", "info");  // to stderr: stdout is the JSON
-    nlohmann::json out = flam::learner::MeasureLearner(o);
+    nlohmann::json out = flam::bench::MeasureLearner(o);
     double load[3] = {0, 0, 0};
     if (getloadavg(load, 3) == 3) out["load_average_1_5_15"] = {load[0], load[1], load[2]};
     const char* wait = std::getenv("OMP_WAIT_POLICY");

@@ -14,8 +14,16 @@
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/runtime.h"
 
-namespace flam::learner {
+namespace flam::bench {
 namespace {
+
+using learner::Agent;
+using learner::Batch;
+using learner::ConfigureRuntime;
+using learner::ModelDims;
+using learner::PlannerSettings;
+using learner::RuntimeInfo;
+using learner::TdMpc2Config;
 
 // One GEMM: (m x k) times (k x n).
 struct Gemm {
@@ -288,4 +296,4 @@ nlohmann::json MeasureLearner(const LearnerBenchOptions& o) {
   return out;
 }
 
-}  // namespace flam::learner
+}  // namespace flam::bench

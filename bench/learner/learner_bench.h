@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace flam::learner {
+namespace flam::bench {
 
 struct LearnerBenchOptions {
   std::vector<std::string> robots = {"h1", "h1hand"};
@@ -27,4 +27,4 @@ struct LearnerBenchOptions {
 // Runs the measurement and returns the JSON document; progress goes to stderr. Throws.
 nlohmann::json MeasureLearner(const LearnerBenchOptions& options);
 
-}  // namespace flam::learner
+}  // namespace flam::bench

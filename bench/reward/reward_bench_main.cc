@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Stabilizing reward: labelling speed on one core and quality on the H1"};
   std::string prior_file, distance = "both";
   double seconds = 5;
-  int threads = 1, sample_steps = flam::reward::kServiceSampleSteps, start_step = 0;
+  int threads = 1, sample_steps = flam::reward_service::kServiceSampleSteps, start_step = 0;
   bool quality = false, speed = false, official_quirks = false;
   flam::bench::QualityOptions options;
   app.add_option("--prior", prior_file, "model file (default: the project's)");
@@ -45,12 +45,12 @@ int main(int argc, char** argv) {
   if (!quality && !speed) quality = speed = true;
   try {
     flam::common::InitLogging("flam-bench-reward", "warn");
-    flam::reward::SetTorchThreads(threads);
-    flam::reward::PriorOptions prior_options;
+    flam::reward_service::SetTorchThreads(threads);
+    flam::reward_service::PriorOptions prior_options;
     prior_options.model_file = prior_file;
     prior_options.sample_steps = sample_steps;
     prior_options.start_step = start_step;
-    auto prior = flam::reward::MotionPrior::Load(prior_options);
+    auto prior = flam::reward_service::MotionPrior::Load(prior_options);
     nlohmann::json j = {{"prior", prior->version()},
                         {"parameters", prior->parameter_count()},
                         {"ddim_steps", prior->sample_steps()},
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> distances = {distance};
     if (distance == "both") distances = {"world_pose", "joint_angles"};
     for (const auto& d : distances) {
-      flam::reward::RewardConfig config;
+      flam::reward_service::RewardConfig config;
       config.distance = d;
       config.official_quirks = official_quirks && d == "joint_angles";
       if (speed) j["speed"][d] = flam::bench::MeasureRewardSpeed(*prior, config, seconds);

@@ -37,23 +37,24 @@ struct Frame {
   double tilt_deg = 0, pelvis_z = 0;
 };
 
-std::vector<Frame> Label(reward::SegmentLabeler& labeler, const Rollouts& r, uint64_t seed) {
+std::vector<Frame> Label(reward_service::SegmentLabeler& labeler, const Rollouts& r,
+                         uint64_t seed) {
   std::vector<Frame> frames;
-  reward::EpisodeLabels labels;
+  reward_service::EpisodeLabels labels;
   for (size_t e = 0; e < r.episodes.size(); ++e) {
     const auto& rows = r.episodes[e];
     const size_t steps = rows.size() / kDim - 1;
     const std::vector<float> rt(steps, 0.0f);
-    reward::LabelEpisode(labeler, rows, {}, rt, reward::TaskRewardParams{}, seed, 0, e,
-                         kSegmentSteps, labels);
+    reward_service::LabelEpisode(labeler, rows, {}, rt, reward_service::TaskRewardParams{}, seed, 0,
+                                 e, kSegmentSteps, labels);
     for (size_t t = 0; t < steps; ++t) {
       const float* q = &rows[(t + 1) * kDim];
-      const reward::Mat3 base =
-          reward::MatFromQuat({q[msg::kPoseBaseQuat], q[msg::kPoseBaseQuat + 1],
-                               q[msg::kPoseBaseQuat + 2], q[msg::kPoseBaseQuat + 3]});
+      const reward_service::Mat3 base =
+          reward_service::MatFromQuat({q[msg::kPoseBaseQuat], q[msg::kPoseBaseQuat + 1],
+                                       q[msg::kPoseBaseQuat + 2], q[msg::kPoseBaseQuat + 3]});
       // The H1's torso turns about the pelvis z axis only: its tilt is the pelvis's.
       frames.push_back({labels.f_s[t], labels.stab_reward[t] > 0,
-                        std::acos(std::clamp(base.m[2][2], -1.0, 1.0)) * kRadToDeg,
+                        std::acos(std::clamp(base(2, 2), -1.0, 1.0)) * kRadToDeg,
                         q[msg::kPoseBasePos + 2]});
     }
   }
@@ -75,7 +76,7 @@ nlohmann::json Summary(const std::vector<Frame>& frames) {
           {"mean_f_s", frames.empty() ? 0.0 : f_s / static_cast<double>(frames.size())}};
 }
 
-std::vector<float> Held(const reward::RobotPose& q, int steps) {
+std::vector<float> Held(const reward_service::RobotPose& q, int steps) {
   std::vector<float> rows;
   for (int r = 0; r <= steps; ++r) rows.insert(rows.end(), q.begin(), q.end());
   return rows;
@@ -119,10 +120,10 @@ Rollouts Simulate(const std::string& policy, int episodes, int max_steps, uint64
   return out;
 }
 
-nlohmann::json HumanHeldout(reward::MotionPrior& prior, const reward::RewardConfig& config,
-                            const QualityOptions& o) {
-  const reward::CorpusConfig corpus;
-  std::vector<reward::Clip> clips;
+nlohmann::json HumanHeldout(reward_service::MotionPrior& prior,
+                            const reward_service::RewardConfig& config, const QualityOptions& o) {
+  const reward_service::CorpusConfig corpus;
+  std::vector<reward_service::Clip> clips;
   for (const auto& folder : corpus.folders) {
     const auto dir = std::filesystem::path(o.mocap_dir) / folder;
     if (!std::filesystem::is_directory(dir)) continue;
@@ -131,43 +132,44 @@ nlohmann::json HumanHeldout(reward::MotionPrior& prior, const reward::RewardConf
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
       if (f.extension() != ".bvh" && f.extension() != ".amc") continue;
-      const std::string trial = reward::TrialFromFileName(f.stem().string());
-      const std::string type = reward::HeldoutType(corpus, trial);
+      const std::string trial = reward_service::TrialFromFileName(f.stem().string());
+      const std::string type = reward_service::HeldoutType(corpus, trial);
       if (type.empty()) continue;
       bool seen = false;
       for (const auto& c : clips) seen |= c.trial == trial;
       if (seen) continue;  // one copy per trial, as the corpus reads them
-      reward::Clip clip = reward::LoadClip(f, prior.skeleton());
-      for (auto& fr : clip.frames) reward::ProjectToRobotJoints(prior.skeleton(), fr);
+      reward_service::Clip clip = reward_service::LoadClip(f, prior.skeleton());
+      for (auto& fr : clip.frames) reward_service::ProjectToRobotJoints(prior.skeleton(), fr);
       clip.motion_type = type;
       clips.push_back(std::move(clip));
     }
   }
   if (clips.empty()) return nullptr;
-  reward::WindowScorer scorer(prior, config);
+  reward_service::WindowScorer scorer(prior, config);
   return nlohmann::json::parse(
-      reward::EvaluateSeparation(scorer, clips, o.heldout_windows, o.seed).ToJson());
+      reward_service::EvaluateSeparation(scorer, clips, o.heldout_windows, o.seed).ToJson());
 }
 
 }  // namespace
 
-nlohmann::json MeasureRewardQuality(reward::MotionPrior& prior, const reward::RewardConfig& config,
+nlohmann::json MeasureRewardQuality(reward_service::MotionPrior& prior,
+                                    const reward_service::RewardConfig& config,
                                     const QualityOptions& o) {
-  reward::SegmentLabeler labeler(prior, config);
-  const reward::RobotToHuman mapping(prior.skeleton());
+  reward_service::SegmentLabeler labeler(prior, config);
+  const reward_service::RobotToHuman mapping(prior.skeleton());
   nlohmann::json j;
   j["distance"] = config.distance;
   j["official_quirks"] = config.official_quirks;
 
   Rollouts keyframe;
-  keyframe.Add(Held(reward::H1Keyframe(), kSegmentSteps));
+  keyframe.Add(Held(reward_service::H1Keyframe(), kSegmentSteps));
   j["keyframe"] = Summary(Label(labeler, keyframe, o.seed));
 
   Rollouts postures;
   std::mt19937_64 rng(common::DeriveSeed(o.seed, {3}));
   for (int k = 0; k < o.postures; ++k) {
-    reward::RobotPose q = reward::RandomUprightPosture(rng);
-    reward::PutFeetOnFloor(mapping, q);
+    reward_service::RobotPose q = reward_service::RandomUprightPosture(rng);
+    reward_service::PutFeetOnFloor(mapping, q);
     postures.Add(Held(q, kSegmentSteps));
   }
   const auto posture_frames = Label(labeler, postures, o.seed);
@@ -214,7 +216,7 @@ nlohmann::json MeasureRewardQuality(reward::MotionPrior& prior, const reward::Re
   }
   for (const auto& f : stable) stable_f_s.push_back(f.f_s);
   j["fallen"] = Summary(fallen);
-  j["auroc_stable_vs_fallen"] = reward::Auroc(stable_f_s, fallen_f_s);
+  j["auroc_stable_vs_fallen"] = reward_service::Auroc(stable_f_s, fallen_f_s);
 
   if (!o.mocap_dir.empty()) j["human_heldout"] = HumanHeldout(prior, config, o);
   return j;

@@ -1,7 +1,7 @@
 // Whether the stabilizing reward pays the robot for being stable, measured on the H1 itself
 // (docs/reward.md, "Measuring the reward"). Every rollout is labelled the way the reward service
-// labels an actor's segments (reward::LabelEpisode: segments of 145 steps, R_S of a transition is
-// that of the state it reached):
+// labels an actor's segments (reward_service::LabelEpisode: segments of 145 steps, R_S of a
+// transition is that of the state it reached):
 //  - the Humanoid-Bench keyframe held still for 145 steps;
 //  - random upright, feet-flat postures (reward/prior/stable_windows.h), each held for 145 steps;
 //  - supported rollouts: the simulated H1 with its base held by a support and small scripted
@@ -9,7 +9,7 @@
 //  - falls: the simulated H1 without support under zero and random actions until it terminates;
 //    its frames are binned by torso tilt and pelvis height, "fallen" being tilt > 45 deg or
 //    pelvis < 0.5 m;
-//  - optionally, held-out human clips (reward::EvaluateSeparation), per motion type.
+//  - optionally, held-out human clips (reward_service::EvaluateSeparation), per motion type.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +33,8 @@ struct QualityOptions {
 
 // Fractions and AUROCs of one distance: JSON with keyframe, postures, supported, falls (bins,
 // fallen_rewarded, auroc_stable_vs_fallen) and, with a mocap dir, human_heldout.
-nlohmann::json MeasureRewardQuality(reward::MotionPrior& prior, const reward::RewardConfig& config,
+nlohmann::json MeasureRewardQuality(reward_service::MotionPrior& prior,
+                                    const reward_service::RewardConfig& config,
                                     const QualityOptions& options);
 
 // The thresholds the default distance must meet (docs/reward.md): keyframe, postures and

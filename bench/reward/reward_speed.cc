@@ -69,9 +69,9 @@ double Seconds(Clock::time_point a) {
 
 }  // namespace
 
-nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::RewardConfig& config,
-                                  double seconds) {
-  reward::SegmentLabeler labeler(prior, config, 32);
+nlohmann::json MeasureRewardSpeed(reward_service::MotionPrior& prior,
+                                  const reward_service::RewardConfig& config, double seconds) {
+  reward_service::SegmentLabeler labeler(prior, config, 32);
   nlohmann::json j;
   j["segment_steps"] = 145;
   std::vector<std::vector<float>> poses, rewards;
@@ -79,11 +79,11 @@ nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::Rewa
     poses.push_back(Trajectory(146, 0.3 * i));
     rewards.emplace_back(145, 1.0f);
   }
-  reward::TaskRewardParams walk;  // Eq. 7's constants of a locomotion task
-  reward::LookupTask("h1-walk-v0", walk);
+  reward_service::TaskRewardParams walk;  // Eq. 7's constants of a locomotion task
+  reward_service::LookupTask("h1-walk-v0", walk);
   double best_rate = 0;
   for (int batch : {1, 8, 32}) {
-    std::vector<reward::SegmentRequest> req(static_cast<size_t>(batch));
+    std::vector<reward_service::SegmentRequest> req(static_cast<size_t>(batch));
     for (int i = 0; i < batch; ++i) {
       auto& r = req[static_cast<size_t>(i)];
       r.pose = poses[static_cast<size_t>(i)];
@@ -92,7 +92,7 @@ nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::Rewa
       r.params = walk;
       r.seed = static_cast<uint64_t>(i);
     }
-    std::vector<reward::SegmentLabels> out;
+    std::vector<reward_service::SegmentLabels> out;
     labeler.Label(req, out);  // warm-up
     int64_t segments = 0;
     std::vector<double> latency;

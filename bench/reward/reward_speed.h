@@ -13,7 +13,7 @@
 namespace flam::bench {
 
 // Measures each batch size for `seconds`; JSON with "batches", the reference and the ratios.
-nlohmann::json MeasureRewardSpeed(reward::MotionPrior& prior, const reward::RewardConfig& config,
-                                  double seconds);
+nlohmann::json MeasureRewardSpeed(reward_service::MotionPrior& prior,
+                                  const reward_service::RewardConfig& config, double seconds);
 
 }  // namespace flam::bench

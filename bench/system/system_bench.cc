@@ -20,10 +20,10 @@
 #include "common/seed.h"
 #include "common/statistics.h"
 #include "idl/robot_pose.h"
-#include "idl/transport/transport.h"
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/policy.h"
 #include "learner/tdmpc2/runtime.h"
+#include "transport/transport.h"
 
 namespace flam::bench {
 namespace {

@@ -22,9 +22,9 @@
 #include "common/config.h"
 #include "common/log.h"
 #include "common/statistics.h"
-#include "idl/transport/cyclone/config_xml.h"
-#include "idl/transport/host_network.h"
-#include "idl/transport/transport.h"
+#include "transport/cyclone/config_xml.h"
+#include "transport/host_network.h"
+#include "transport/transport.h"
 
 namespace flam::bench {
 namespace {

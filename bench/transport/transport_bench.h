@@ -24,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include "idl/transport/transport.h"
+#include "transport/transport.h"
 
 namespace flam::bench {
 

@@ -14,7 +14,7 @@
 #include "common/run_config.h"
 #include "common/shutdown.h"
 #include "deploy/monitor/run_view.h"
-#include "idl/transport/transport.h"
+#include "transport/transport.h"
 
 namespace {
 

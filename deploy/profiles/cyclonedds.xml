@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Cyclone DDS 0.10 configuration that mirrors what idl/transport generates programmatically for a
-  default TransportConfig (idl/transport/cyclone/config_xml.cc; the FLAM processes do NOT read this
+  Cyclone DDS 0.10 configuration that mirrors what transport generates programmatically for a
+  default TransportConfig (transport/cyclone/config_xml.cc; the FLAM processes do NOT read this
   file). It is for Cyclone tools that join a run or measure the network the way the processes use
   it, e.g.
     CYCLONEDDS_URI=file://$PWD/deploy/profiles/cyclonedds.xml ddsperf -D 10 sub
@@ -13,7 +13,7 @@
   per writer. The processes cap the socket buffers' minimum at net.core.rmem_max / wmem_max (Cyclone
   refuses to start below its minimum); lower min below if your kernel's limits are smaller.
   QoS (reliability, history, durability, partition = run name) is not part of a Cyclone
-  configuration: the topics' QoS are in idl/transport/topics.cc (and in fastdds.xml beside this).
+  configuration: the topics' QoS are in transport/topics.cc (and in fastdds.xml beside this).
   Multi-host runs: set NetworkInterface to the NIC and list every host under Peers (or enable
   AllowMulticast), as transport.interface/peers/multicast do.
 -->

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Fast DDS 2.9 profiles that mirror what idl/transport sets programmatically (the FLAM processes do
-  NOT read this file: their QoS comes from idl/transport/topics.cc and
-  idl/transport/fastdds/participant_qos.cc, with the values of a default TransportConfig). It is for
+  Fast DDS 2.9 profiles that mirror what transport sets programmatically (the FLAM processes do
+  NOT read this file: their QoS comes from transport/topics.cc and
+  transport/fastdds/participant_qos.cc, with the values of a default TransportConfig). It is for
   your own Fast DDS tools that join a run, e.g.
     FASTRTPS_DEFAULT_PROFILES_FILE=deploy/profiles/fastdds.xml my_fastdds_monitor
   (the participant profile is the default one; the endpoint profiles are named after the topics).

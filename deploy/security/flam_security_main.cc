@@ -19,8 +19,8 @@
 #include "common/cli.h"
 #include "common/config.h"
 #include "common/run_config.h"
-#include "idl/transport/security.h"
-#include "idl/transport/transport.h"
+#include "transport/security.h"
+#include "transport/transport.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 // of segment_steps steps as an actor would publish them (never spanning episodes), every segment is
 // labelled by the stabilizing-reward library exactly as the reward service labels it (same prior,
 // Eqs. 3-5 and 7 with l_e = 1000 for every task, the same per-segment noise seed for actor 0;
-// reward::LabelEpisode), and the learner's reward is R_T + lambda * q / l_e * R_S. lambda 0 is
-// plain TD-MPC2 (nothing is labelled unless stab_metrics asks for R_S to be logged).
+// reward_service::LabelEpisode), and the learner's reward is R_T + lambda * q / l_e * R_S. lambda 0
+// is plain TD-MPC2 (nothing is labelled unless stab_metrics asks for R_S to be logged).
 #pragma once
 
 #include <cstdint>
@@ -26,12 +26,12 @@ struct FlamRewardSettings {
   // `reward:` — the same keys as the run file's reward section (prior, Eq. 3-5 constants).
   struct Reward {
     // The reward service's DDIM step count, so both label alike.
-    reward::PriorOptions prior = [] {
-      reward::PriorOptions p;
-      p.sample_steps = reward::kServiceSampleSteps;
+    reward_service::PriorOptions prior = [] {
+      reward_service::PriorOptions p;
+      p.sample_steps = reward_service::kServiceSampleSteps;
       return p;
     }();
-    reward::RewardConfig equations;
+    reward_service::RewardConfig equations;
     template <class V>
     void Visit(V& v) {
       v.Section("prior", prior);
@@ -59,8 +59,8 @@ double EffectiveLambda(double lambda, const std::string& task_id);
 class FlamEpisodeLabeler final : public EpisodeLabeler {
  public:
   // Labels episodes in segments of `segment_steps` (run.segment_steps, l_s). Throws
-  // common::ConfigError when the task has no Eq. 7 constants, reward::ModelFileError for a bad
-  // prior.
+  // common::ConfigError when the task has no Eq. 7 constants, reward_service::ModelFileError for a
+  // bad prior.
   FlamEpisodeLabeler(const FlamRewardSettings& settings, const std::string& task_id,
                      int segment_steps, uint64_t run_seed);
   ~FlamEpisodeLabeler() override;
@@ -68,16 +68,16 @@ class FlamEpisodeLabeler final : public EpisodeLabeler {
   double Label(uint64_t episode, std::span<const float> poses, std::span<const float> task_reward,
                std::span<float> reward) override;
 
-  const reward::TaskRewardParams& params() const { return params_; }
+  const reward_service::TaskRewardParams& params() const { return params_; }
   std::string prior_version() const;
 
  private:
   FlamRewardSettings settings_;
-  reward::TaskRewardParams params_;
+  reward_service::TaskRewardParams params_;
   int segment_steps_;
   uint64_t run_seed_;
-  std::unique_ptr<reward::MotionPrior> prior_;
-  std::unique_ptr<reward::SegmentLabeler> labeler_;
+  std::unique_ptr<reward_service::MotionPrior> prior_;
+  std::unique_ptr<reward_service::SegmentLabeler> labeler_;
 };
 
 }  // namespace flam::learner

@@ -14,8 +14,8 @@
 #include "common/config.h"
 #include "common/flam_reward.h"
 #include "common/run_config.h"
-#include "idl/transport/transport.h"
 #include "learner/tdmpc2/config.h"
+#include "transport/transport.h"
 
 namespace flam::learner {
 

@@ -16,7 +16,6 @@
 #include "common/log.h"
 #include "common/seed.h"
 #include "common/shutdown.h"
-#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "learner/service/checkpoint_store.h"
 #include "learner/service/ingest.h"
@@ -26,6 +25,7 @@
 #include "learner/service/update_schedule.h"
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/runtime.h"
+#include "transport/status/status_publisher.h"
 
 namespace flam::learner {
 namespace names = msg::status;

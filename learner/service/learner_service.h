@@ -12,7 +12,7 @@
 //    checkpoints every checkpoint_minutes;
 //  * weights: turns the newest export into a PolicyWeights sample and writes it (a 20 MB write
 //    never holds up updates);
-//  * status (idl/status), and SIGUSR1 -> learning curve (plot_trigger.h).
+//  * status (transport/status), and SIGUSR1 -> learning curve (plot_trigger.h).
 //
 // Weights versions count from 1. Version 1 goes out at start, before any update, with act_randomly
 // set: actors learn the model spec and act randomly until a version without it (the first after
@@ -31,8 +31,8 @@
 #include <string>
 
 #include "common/metrics.h"
-#include "idl/transport/transport.h"
 #include "learner/service/learner_config.h"
+#include "transport/transport.h"
 
 namespace flam::learner {
 

@@ -1,6 +1,6 @@
 // MPPI planning in the latent space of a TD-MPC2 world model (docs/tdmpc2.md §6, tdmpc2.py::_plan).
-// INTERNAL (includes torch): used by agent.cc and planner.cc, which also implements the plain-C++
-// ActingPolicy of policy.h.
+// INTERNAL (includes torch): used by agent.cc and policy.cc (the plain-C++ ActingPolicy of
+// policy.h).
 #pragma once
 
 #include <torch/torch.h>
@@ -67,12 +67,6 @@ class Planner {
   torch::Tensor zw_reward_;  // 1 x mlp_dim: z part of the reward head's first layer
   torch::Tensor zw_dynamics_;
 };
-
-// Export of the acting networks + spec (what PolicyWeights carries), and its checked import.
-ExportedPolicy ExportWorldModel(const WorldModel& m, const PlannerSettings& planner);
-// Copies the weights of `weights` into `m`; throws std::invalid_argument naming the first tensor
-// whose name or shape differs, or a size mismatch, leaving `m` unchanged.
-void ImportWorldModel(const ExportedPolicy& weights, WorldModel& m);
 
 // Converts a float observation to a (1 x obs_dim) tensor on `device`, checking its size.
 torch::Tensor ObsTensor(std::span<const float> obs, int obs_dim, torch::Device device);

@@ -4,6 +4,9 @@
 // model dims, the planner settings and the name and shape of every tensor), `tensor_numel` and
 // `data` (all tensors concatenated, row-major, in the spec's order: encoder, dynamics, reward,
 // termination when episodic, pi, Q heads). Target Qs and optimiser state are not part of it.
+//
+// Implemented in policy.cc (ActingPolicy, the export and import; torch inside) and model_spec.cc
+// (the spec's JSON).
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,14 @@ struct ModelSpec {
 std::string ModelSpecToJson(const ModelSpec& spec);
 // Throws std::invalid_argument naming the missing or malformed field.
 ModelSpec ParseModelSpec(const std::string& json);
+
+class WorldModel;  // learner/tdmpc2/world_model.h (torch)
+
+// Export of the acting networks + spec (what PolicyWeights carries), and its checked import.
+ExportedPolicy ExportWorldModel(const WorldModel& m, const PlannerSettings& planner);
+// Copies the weights of `weights` into `m`; throws std::invalid_argument naming the first tensor
+// whose name or shape differs, or a size mismatch, leaving `m` unchanged.
+void ImportWorldModel(const ExportedPolicy& weights, WorldModel& m);
 
 // An acting-only model (CPU): load exported weights, then plan (MPPI) or act with the prior.
 // Not thread-safe; one per acting thread (it keeps the planner's warm start and its RNG).

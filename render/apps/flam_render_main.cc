@@ -34,21 +34,21 @@
 namespace {
 
 // The sections of the run file flam-render reads: the run (seed, l_s) and the reward.
-using RenderConfig = flam::reward::OfflineRewardConfig;
+using RenderConfig = flam::reward_service::OfflineRewardConfig;
 
 flam::render::RewardTrace LabelStates(const RenderConfig& config,
                                       const flam::render::EpisodeStates& states) {
-  flam::reward::SetTorchThreads(1);
-  auto prior = flam::reward::MotionPrior::Load(config.reward.prior);
-  flam::reward::SegmentLabeler labeler(*prior, config.reward.equations);
-  flam::reward::EpisodeLabels labels;
-  const flam::reward::TaskRewardParams params;  // R_S only
-  flam::reward::LabelEpisode(labeler, states.pose, {}, states.task_reward, params, config.run.seed,
-                             0, 0, config.run.segment_steps, labels);
+  flam::reward_service::SetTorchThreads(1);
+  auto prior = flam::reward_service::MotionPrior::Load(config.reward.prior);
+  flam::reward_service::SegmentLabeler labeler(*prior, config.reward.equations);
+  flam::reward_service::EpisodeLabels labels;
+  const flam::reward_service::TaskRewardParams params;  // R_S only
+  flam::reward_service::LabelEpisode(labeler, states.pose, {}, states.task_reward, params,
+                                     config.run.seed, 0, 0, config.run.segment_steps, labels);
   flam::render::RewardTrace trace;
   trace.r_s = labels.stab_reward;
   trace.similar_joints = labels.similar_joints;
-  trace.joints = flam::reward::ComparedJoints(config.reward.equations);
+  trace.joints = flam::reward_service::ComparedJoints(config.reward.equations);
   return trace;
 }
 

@@ -22,13 +22,13 @@ int main(int argc, char** argv) {
     if (!output.empty()) overrides.push_back("output=" + output);
     if (steps >= 0) overrides.push_back("steps=" + std::to_string(steps));
     if (threads > 0) overrides.push_back("threads=" + std::to_string(threads));
-    flam::reward::TrainConfig config;
+    flam::reward_service::TrainConfig config;
     flam::common::LoadConfig(config, flags.config_path, overrides);
     if (flags.print_config) {
       std::cout << flam::common::DumpConfig(config, true);
       return 0;
     }
-    flam::reward::TrainPrior(config);
+    flam::reward_service::TrainPrior(config);
     return 0;
   });
 }

@@ -23,7 +23,7 @@ namespace {
 
 #if !FLAM_REWARD_WITH_DDS
 // Without the transport only --score exists; it reads the same `run` and `reward` sections.
-using ScoreConfig = flam::reward::OfflineRewardConfig;
+using ScoreConfig = flam::reward_service::OfflineRewardConfig;
 #endif
 
 }  // namespace
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     if (!shard.empty()) overrides.push_back("reward.shard=" + shard);
     if (workers > 0) overrides.push_back("reward.workers=" + std::to_string(workers));
 #if FLAM_REWARD_WITH_DDS
-    flam::reward::RewardProcessConfig config;
+    flam::reward_service::RewardProcessConfig config;
 #else
     ScoreConfig config;
 #endif
@@ -68,9 +68,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!score.empty()) {
-      flam::reward::SetTorchThreads(1);
-      auto prior = flam::reward::MotionPrior::Load(config.reward.prior);
-      flam::reward::SegmentLabeler labeler(*prior, config.reward.equations);
+      flam::reward_service::SetTorchThreads(1);
+      auto prior = flam::reward_service::MotionPrior::Load(config.reward.prior);
+      flam::reward_service::SegmentLabeler labeler(*prior, config.reward.equations);
       labeler.set_keep_views(render);
 #if !FLAM_REWARD_WITH_VIEW
       if (render)
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       const std::filesystem::path prefix =
           out.empty() ? input.parent_path() / (input.stem().string() + "_scores")
                       : std::filesystem::path(out);
-      const auto result = flam::reward::ScoreFile(input, prefix, labeler, config.run.seed);
+      const auto result = flam::reward_service::ScoreFile(input, prefix, labeler, config.run.seed);
       spdlog::info(
           "{}: {} transitions, R_S > 0 on {:.1f}% of them (prior {}, {} distance); wrote {}{}",
           score, result.scores.size(), 100 * result.rewarded_fraction, prior->version(),
@@ -89,15 +89,15 @@ int main(int argc, char** argv) {
           result.png.empty() ? "" : " and " + result.png.string());
 #if FLAM_REWARD_WITH_VIEW
       if (render) {
-        const auto view = flam::reward::WriteRewardView(
-            result, flam::reward::ComparedJoints(config.reward.equations), prefix);
+        const auto view = flam::reward_service::WriteRewardView(
+            result, flam::reward_service::ComparedJoints(config.reward.equations), prefix);
         spdlog::info("wrote the reward view {} and {}", view.mp4.string(), view.png.string());
       }
 #endif
       return 0;
     }
 #if FLAM_REWARD_WITH_DDS
-    return flam::reward::RunRewardService(config, flags.metrics_port, flags.metrics_bind);
+    return flam::reward_service::RunRewardService(config, flags.metrics_port, flags.metrics_bind);
 #else
     throw std::runtime_error("this build has no DDS (FLAM_WITH_DDS=OFF): only --score is available");
 #endif

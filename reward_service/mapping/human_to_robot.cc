@@ -6,7 +6,7 @@
 #include <tuple>
 #include <utility>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -54,14 +54,13 @@ void SwapSides(BodyAngles& a) {
 
 // The angle about `axis` (0 x, 1 y, 2 z) nearest to the rotation m (its projection on the hinge).
 double HingeAngle(const Mat3& m, int axis) {
-  const auto& r = m.m;
   switch (axis) {
     case 0:
-      return std::atan2(r[2][1] - r[1][2], r[1][1] + r[2][2]);
+      return std::atan2(m(2, 1) - m(1, 2), m(1, 1) + m(2, 2));
     case 1:
-      return std::atan2(r[0][2] - r[2][0], r[0][0] + r[2][2]);
+      return std::atan2(m(0, 2) - m(2, 0), m(0, 0) + m(2, 2));
     default:
-      return std::atan2(r[1][0] - r[0][1], r[0][0] + r[1][1]);
+      return std::atan2(m(1, 0) - m(0, 1), m(0, 0) + m(1, 1));
   }
 }
 
@@ -127,7 +126,7 @@ void RobotAnglesFromHuman(const std::array<Mat3, kNumJoints>& g, BodyAngles& out
     hint = &hint_swapped;
   }
   const auto& aligned = AlignedRestGlobal();
-  auto link = [&](int j) { return g[j] * aligned[j].Transposed(); };
+  auto link = [&](int j) -> Mat3 { return g[j] * aligned[j].transpose(); };
   const Mat3 base = g[kPelvis];
   const Mat3 torso = link(kSpine1);
   // Hips: B^T W_hip = Rz(yaw) Rx(roll) Ry(pitch).
@@ -135,28 +134,29 @@ void RobotAnglesFromHuman(const std::array<Mat3, kNumJoints>& g, BodyAngles& out
        {std::array<int, 4>{kLeftHip, kLeftKnee, kLeftAnkle, kLHipYaw},
         std::array<int, 4>{kRightHip, kRightKnee, kRightAnkle, kRHipYaw}}) {
     const Mat3 w_hip = link(hip), w_knee = link(knee);
-    const auto m = (base.Transposed() * w_hip).m;
-    const double roll = std::asin(std::clamp(m[2][1], -1.0, 1.0));
-    PickEuler(std::atan2(-m[0][1], m[1][1]), roll, std::atan2(-m[2][0], m[2][2]),
+    const Mat3 m = base.transpose() * w_hip;
+    const double roll = std::asin(std::clamp(m(2, 1), -1.0, 1.0));
+    PickEuler(std::atan2(-m(0, 1), m(1, 1)), roll, std::atan2(-m(2, 0), m(2, 2)),
               {s0, s0 + 1, s0 + 2}, 0.0, hint, out);
-    Hinge(w_hip.Transposed() * w_knee, 1, s0 + 3, hint, out);
-    Hinge(w_knee.Transposed() * link(ankle), 1, s0 + 4, hint, out);
+    Hinge(w_hip.transpose() * w_knee, 1, s0 + 3, hint, out);
+    Hinge(w_knee.transpose() * link(ankle), 1, s0 + 4, hint, out);
   }
-  Hinge(base.Transposed() * torso, 2, kTorso, hint, out);
+  Hinge(base.transpose() * torso, 2, kTorso, hint, out);
   // Shoulders: W_torso^T W_shoulder = A(pitch) Rx(roll) Rz(yaw), the pitch axis tilted by t about
   // x (left +t, right -t): Rx(-+t) M = Ry(pitch) Rx(roll -+ t) Rz(yaw).
-  const double tilt = std::atan2(kRobotJoints[kLShPitch].axis.z, kRobotJoints[kLShPitch].axis.y);
+  const double tilt =
+      std::atan2(kRobotJoints[kLShPitch].axis.z(), kRobotJoints[kLShPitch].axis.y());
   for (auto [sh, elbow, s0, sign] :
        {std::tuple<int, int, int, double>{kLeftShoulder, kLeftElbow, kLShPitch, 1.0},
         std::tuple<int, int, int, double>{kRightShoulder, kRightElbow, kRShPitch, -1.0}}) {
     const Mat3 w_sh = link(sh);
-    const auto m = (RotX(-sign * tilt) * torso.Transposed() * w_sh).m;
-    const double roll = std::asin(std::clamp(-m[1][2], -1.0, 1.0));
-    PickEuler(std::atan2(m[0][2], m[2][2]), roll, std::atan2(m[1][0], m[1][1]),
+    const Mat3 m = RotX(-sign * tilt) * torso.transpose() * w_sh;
+    const double roll = std::asin(std::clamp(-m(1, 2), -1.0, 1.0));
+    PickEuler(std::atan2(m(0, 2), m(2, 2)), roll, std::atan2(m(1, 0), m(1, 1)),
               {s0, s0 + 1, s0 + 2}, sign * tilt, hint, out);
-    Hinge(w_sh.Transposed() * link(elbow), 1, s0 + 3, hint, out);
+    Hinge(w_sh.transpose() * link(elbow), 1, s0 + 3, hint, out);
   }
   if (official_quirks) SwapSides(out);
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

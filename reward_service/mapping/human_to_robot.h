@@ -11,7 +11,7 @@
 
 #include "reward_service/mapping/robot_to_human.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr int kNumBodyAngles = 19;
 using BodyAngles = std::array<float, kNumBodyAngles>;
@@ -27,4 +27,4 @@ extern const std::array<int, kNumBodyAngles> kBodyAngleJoint;
 void RobotAnglesFromHuman(const std::array<Mat3, kNumJoints>& global, BodyAngles& out,
                           const BodyAngles* hint = nullptr, bool official_quirks = false);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

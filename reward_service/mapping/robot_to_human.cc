@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -72,8 +72,7 @@ static_assert(kRobotJoints.size() == msg::kRobotPoseJoints.size());
 
 const std::array<Mat3, kNumJoints>& AlignedRestGlobal() {
   static const std::array<Mat3, kNumJoints> aligned_rest = [] {
-    std::array<Mat3, kNumJoints> g;
-    for (auto& m : g) m = Mat3::Identity();
+    std::array<Mat3, kNumJoints> g = Identities<kNumJoints>();
     // H1 zero pose: upper arms hang down, forearms point forward (elbow link x axis), elbow hinge
     // about the world y axis, as the human elbow's flexion axis becomes after the shoulder turn.
     g[kLeftShoulder] = RotX(-kPi / 2);
@@ -104,15 +103,15 @@ void ProjectToRobotJoints(const Skeleton& skeleton, BodyPose& pose) {
   const auto& p = s.position;
   // Torso frame from the thorax: z along pelvis -> neck, y along the shoulder line.
   const Vec3 up = Normalized(p[kNeck] - (p[kLeftHip] + p[kRightHip]) * 0.5, {0, 0, 1});
-  const Vec3 pelvis_left = s.global[kPelvis].Column(1);
+  const Vec3 pelvis_left = s.global[kPelvis].col(1);
   auto left_of = [&](Vec3 v) {
-    v = v - up * Dot(v, up);
-    return Normalized(v, Normalized(pelvis_left - up * Dot(pelvis_left, up), {0, 1, 0}));
+    v = v - up * v.dot(up);
+    return Normalized(v, Normalized(pelvis_left - up * pelvis_left.dot(up), {0, 1, 0}));
   };
   const Vec3 torso_left = left_of(p[kLeftShoulder] - p[kRightShoulder]);
   const Vec3 hip_left = left_of(pelvis_left);
-  const Mat3 torso = Mat3::FromColumns(Cross(torso_left, up), torso_left, up);
-  const Mat3 pelvis = Mat3::FromColumns(Cross(hip_left, up), hip_left, up);
+  const Mat3 torso = FromColumns(torso_left.cross(up), torso_left, up);
+  const Mat3 pelvis = FromColumns(hip_left.cross(up), hip_left, up);
 
   std::array<Mat3, kNumJoints> g = s.global;
   g[kPelvis] = pelvis;
@@ -121,7 +120,7 @@ void ProjectToRobotJoints(const Skeleton& skeleton, BodyPose& pose) {
     if (j == kSpine1) {
       g[j] = torso * aligned[j];
     } else if (kHumanFromRobot[j] == kUnmapped || j == kLeftWrist || j == kRightWrist) {
-      g[j] = g[parent] * aligned[parent].Transposed() * aligned[j];
+      g[j] = g[parent] * aligned[parent].transpose() * aligned[j];
     }
     // Hips, knees, ankles, shoulders, elbows: world rotation kept (g = s.global).
   }
@@ -140,8 +139,8 @@ void RobotToHuman::Map(std::span<const float> q_in, BodyPose& pose, BodyState& s
   if (options_.official_quirks) {
     SwapRobotSides(q);
     // C: x -> y, y -> z, z -> x (columns are the images of the axes).
-    const Mat3 c = Mat3::FromColumns({0, 1, 0}, {0, 0, 1}, {1, 0, 0});
-    base = c * base * c.Transposed();
+    const Mat3 c = FromColumns({0, 1, 0}, {0, 0, 1}, {1, 0, 0});
+    base = c * base * c.transpose();
   }
   std::array<Mat3, kNumRobotJoints> link;
   for (int i = 0; i < kNumRobotJoints; ++i) {
@@ -152,7 +151,7 @@ void RobotToHuman::Map(std::span<const float> q_in, BodyPose& pose, BodyState& s
   for (int j = 0; j < kNumJoints; ++j) {
     const int r = kHumanFromRobot[j];
     if (r == kUnmapped) {
-      state.global[j] = state.global[kParents[j]] * aligned[kParents[j]].Transposed() * aligned[j];
+      state.global[j] = state.global[kParents[j]] * aligned[kParents[j]].transpose() * aligned[j];
     } else {
       state.global[j] = (r < 0 ? base : link[r]) * aligned[j];
     }
@@ -162,4 +161,4 @@ void RobotToHuman::Map(std::span<const float> q_in, BodyPose& pose, BodyState& s
   skeleton_.ForwardKinematics(pose, state);
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -21,7 +21,7 @@
 #include "idl/robot_pose.h"
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr int kNumRobotJoints = static_cast<int>(msg::kRobotPoseJoints.size());  // 21
 
@@ -84,4 +84,4 @@ class RobotToHuman {
   MappingOptions options_;
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -15,26 +15,26 @@ struct AsfBone {
   int parent = -1;
   Vec3 direction;
   double length = 0;
-  Mat3 axis;              // C
-  std::vector<int> dofs;  // 0..2 rotation about x,y,z; 3..5 translation x,y,z
+  Mat3 axis = Mat3::Identity();  // C
+  std::vector<int> dofs;         // 0..2 rotation about x,y,z; 3..5 translation x,y,z
 };
 
 Mat3 EulerInOrder(const std::string& order, const Vec3& deg_angles, const std::string& where) {
   // "XYZ": rotate about X first, then Y, then Z (fixed axes): R = Rz * Ry * Rx.
   if (order.size() != 3) throw MocapError(where + ": bad rotation order '" + order + "'");
   const double d = std::numbers::pi / 180.0;
-  Mat3 r;
+  Mat3 r = Mat3::Identity();
   for (char c : order) {
     Mat3 step;
     switch (std::toupper(static_cast<unsigned char>(c))) {
       case 'X':
-        step = RotX(deg_angles.x * d);
+        step = RotX(deg_angles.x() * d);
         break;
       case 'Y':
-        step = RotY(deg_angles.y * d);
+        step = RotY(deg_angles.y() * d);
         break;
       case 'Z':
-        step = RotZ(deg_angles.z * d);
+        step = RotZ(deg_angles.z() * d);
         break;
       default:
         throw MocapError(std::string(where).append(": bad rotation order '").append(order) + "'");
@@ -94,7 +94,7 @@ SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem:
       } else if (key == "axis") {
         ls >> root_axis_order;
       } else if (key == "orientation") {
-        ls >> root_orientation.x >> root_orientation.y >> root_orientation.z;
+        ls >> root_orientation.x() >> root_orientation.y() >> root_orientation.z();
       }
     } else if (section == ":bonedata") {
       if (key == "begin") {
@@ -107,13 +107,14 @@ SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem:
       } else if (key == "name") {
         ls >> current.name;
       } else if (key == "direction") {
-        ls >> current.direction.x >> current.direction.y >> current.direction.z;
+        ls >> current.direction.x() >> current.direction.y() >> current.direction.z();
       } else if (key == "length") {
         ls >> current.length;
       } else if (key == "axis") {
         Vec3 a;
         std::string order;
-        if (!(ls >> a.x >> a.y >> a.z >> order)) throw MocapError(where() + ": bad axis line");
+        if (!(ls >> a.x() >> a.y() >> a.z() >> order))
+          throw MocapError(where() + ": bad axis line");
         current.axis = EulerInOrder(order, a, where());
       } else if (key == "dof") {
         std::string d;
@@ -181,7 +182,7 @@ SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem:
     std::vector<Vec3> start(n), pos(n);
     for (size_t i = 0; i < n; ++i) {
       const auto& b = ordered[i];
-      Mat3 motion;
+      Mat3 motion = Mat3::Identity();
       Vec3 translation;
       const auto& dofs = i == 0 ? root_dofs : b.dofs;
       const auto& v = values[i];
@@ -202,19 +203,19 @@ SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem:
             motion = RotZ(v[k] * deg) * motion;
             break;
           case 3:
-            translation.x = v[k];
+            translation.x() = v[k];
             break;
           case 4:
-            translation.y = v[k];
+            translation.y() = v[k];
             break;
           case 5:
-            translation.z = v[k];
+            translation.z() = v[k];
             break;
           default:
             throw MocapError(amc.string() + ": root dof order is invalid");
         }
       }
-      const Mat3 local = b.axis * motion * b.axis.Transposed();
+      const Mat3 local = b.axis * motion * b.axis.transpose();
       if (i == 0) {
         global[0] = local;
         start[0] = translation;
@@ -253,4 +254,4 @@ SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem:
   return m;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

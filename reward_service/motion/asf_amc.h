@@ -10,10 +10,10 @@
 
 #include "reward_service/motion/source_motion.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // Reads `asf` (skeleton) and `amc` (motion, `fps` frames per second; CMU: 120). Throws MocapError.
 SourceMotion ReadAsfAmc(const std::filesystem::path& asf, const std::filesystem::path& amc,
                         double fps = 120.0);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

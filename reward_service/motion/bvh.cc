@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 int SourceMotion::Find(const std::string& name) const {
   for (size_t i = 0; i < joints.size(); ++i) {
@@ -163,18 +163,18 @@ SourceMotion ReadBvh(const std::filesystem::path& path) {
     for (size_t ji = 0; ji < joints.size(); ++ji) {
       const auto& j = joints[ji];
       Vec3 translation = j.offset;
-      Mat3 r;
+      Mat3 r = Mat3::Identity();
       for (Channel ch : j.channels) {
         const double v = values[c++];
         switch (ch) {
           case Channel::kXpos:
-            translation.x = j.offset.x + v;
+            translation.x() = j.offset.x() + v;
             break;
           case Channel::kYpos:
-            translation.y = j.offset.y + v;
+            translation.y() = j.offset.y() + v;
             break;
           case Channel::kZpos:
-            translation.z = j.offset.z + v;
+            translation.z() = j.offset.z() + v;
             break;
           case Channel::kXrot:
             r = r * RotX(v * deg);
@@ -204,4 +204,4 @@ SourceMotion ReadBvh(const std::filesystem::path& path) {
   return m;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

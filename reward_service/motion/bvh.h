@@ -8,9 +8,9 @@
 
 #include "reward_service/motion/source_motion.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // Reads a BVH file and computes world positions of every joint per frame. Throws MocapError.
 SourceMotion ReadBvh(const std::filesystem::path& path);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

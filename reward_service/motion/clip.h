@@ -7,7 +7,7 @@
 
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr double kControlRateHz = 50.0;  // docs/humanoid_bench.md §1: 0.002 s x 10
 
@@ -26,4 +26,4 @@ Clip Mirror(const Clip& clip);
 // Global rotations and positions of every frame.
 std::vector<BodyState> ComputeStates(const Skeleton& skeleton, const Clip& clip);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -16,7 +16,7 @@
 
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr int kFeatureDim = 200;
 inline constexpr int kFeatRootXY = 0;
@@ -42,9 +42,9 @@ void EncodeFrame(const BodyState& state, const Canonical& c, std::span<float> ou
 // A decoded frame, in the canonical frame: rotations are re-orthonormalised from their 6-D form,
 // positions are as stored (pelvis-relative x, y; absolute z).
 struct JointPoses {
-  std::array<Mat3, kNumJoints> rotation;
+  std::array<Mat3, kNumJoints> rotation = Identities<kNumJoints>();
   std::array<Vec3, kNumJoints> position;
 };
 void DecodeFrame(std::span<const float> in, JointPoses& out);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

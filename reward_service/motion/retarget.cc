@@ -8,7 +8,7 @@
 #include "reward_service/motion/asf_amc.h"
 #include "reward_service/motion/bvh.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -81,15 +81,15 @@ const std::array<Rule, kNumJoints> kRules = {{
 Vec3 ToZUp(const Vec3& p, char up_axis, double scale) {
   switch (up_axis) {
     case 'x':
-      return Vec3{-p.z, p.y, p.x} * scale;  // Ry(-90 deg)
+      return Vec3{-p.z(), p.y(), p.x()} * scale;  // Ry(-90 deg)
     case 'X':
-      return Vec3{p.z, p.y, -p.x} * scale;  // -x up: Ry(+90 deg)
+      return Vec3{p.z(), p.y(), -p.x()} * scale;  // -x up: Ry(+90 deg)
     case 'y':
-      return Vec3{p.x, -p.z, p.y} * scale;  // Rx(+90 deg)
+      return Vec3{p.x(), -p.z(), p.y()} * scale;  // Rx(+90 deg)
     case 'Y':
-      return Vec3{p.x, p.z, -p.y} * scale;  // -y up: Rx(-90 deg)
+      return Vec3{p.x(), p.z(), -p.y()} * scale;  // -y up: Rx(-90 deg)
     case 'Z':
-      return Vec3{p.x, -p.y, -p.z} * scale;  // -z up: Rx(180 deg)
+      return Vec3{p.x(), -p.y(), -p.z()} * scale;  // -z up: Rx(180 deg)
     default:
       return p * scale;
   }
@@ -144,10 +144,10 @@ void SolveRotations(const Skeleton& sk, const std::array<Vec3, kNumJoints>& p,
         const Mat3 swing = MinimalRotation(parent * rest_dir, u) * parent;
         const Vec3 fallback = swing * rule.bend_rest;
         const Vec3 lower = p[gc] - p[c];
-        const Vec3 perp = lower - u * Dot(lower, u);
+        const Vec3 perp = lower - u * lower.dot(u);
         // Fully trust the bending plane from 25 deg of flexion; blend towards the parent's twist
         // as the limb straightens and the plane becomes undefined.
-        const double s = std::clamp(Norm(perp) / (Norm(lower) * 0.42 + 1e-9), 0.0, 1.0);
+        const double s = std::clamp(perp.norm() / (lower.norm() * 0.42 + 1e-9), 0.0, 1.0);
         const Vec3 hint = Normalized(perp, fallback) * s + fallback * (1 - s);
         g[j] = FrameFromTwoVectors(rest_dir, rule.bend_rest, u, hint);
         break;
@@ -227,8 +227,8 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
   std::vector<double> legs;
   for (size_t f = first; f < motion.frames.size(); f += 10) {
     const auto p = target(f);
-    legs.push_back(Norm(p[kLeftKnee] - p[kLeftHip]) + Norm(p[kLeftAnkle] - p[kLeftKnee]) +
-                   Norm(p[kRightKnee] - p[kRightHip]) + Norm(p[kRightAnkle] - p[kRightKnee]));
+    legs.push_back((p[kLeftKnee] - p[kLeftHip]).norm() + (p[kLeftAnkle] - p[kLeftKnee]).norm() +
+                   (p[kRightKnee] - p[kRightHip]).norm() + (p[kRightAnkle] - p[kRightKnee]).norm());
   }
   const double src_leg = common::Median(legs);
   const double our_leg = 2 * (skeleton.BoneLength(kLeftKnee) + skeleton.BoneLength(kLeftAnkle));
@@ -240,7 +240,7 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
   const double duration = static_cast<double>(motion.frames.size() - 1 - first) / motion.fps;
   const size_t n_out = static_cast<size_t>(std::floor(duration * kControlRateHz + 1e-9)) + 1;
   clip.frames.resize(n_out);
-  std::array<Mat3, kNumJoints> global;
+  std::array<Mat3, kNumJoints> global = Identities<kNumJoints>();
   for (size_t k = 0; k < n_out; ++k) {
     const double src_f =
         static_cast<double>(first) + static_cast<double>(k) / kControlRateHz * motion.fps;
@@ -261,13 +261,13 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
   std::vector<double> lowest;
   lowest.reserve(states.size());
   for (const auto& s : states) {
-    lowest.push_back(std::min({s.position[kLeftAnkle].z - rest[kLeftAnkle].z,
-                               s.position[kRightAnkle].z - rest[kRightAnkle].z,
-                               s.position[kLeftFoot].z - rest[kLeftFoot].z,
-                               s.position[kRightFoot].z - rest[kRightFoot].z}));
+    lowest.push_back(std::min({s.position[kLeftAnkle].z() - rest[kLeftAnkle].z(),
+                               s.position[kRightAnkle].z() - rest[kRightAnkle].z(),
+                               s.position[kLeftFoot].z() - rest[kLeftFoot].z(),
+                               s.position[kRightFoot].z() - rest[kRightFoot].z()}));
   }
   const double floor = common::Percentile(lowest, 0.05);
-  for (auto& fr : clip.frames) fr.root.z -= floor;
+  for (auto& fr : clip.frames) fr.root.z() -= floor;
   return clip;
 }
 
@@ -298,4 +298,4 @@ Clip LoadClip(const std::filesystem::path& path, const Skeleton& skeleton) {
   return clip;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -16,7 +16,7 @@
 #include "reward_service/motion/clip.h"
 #include "reward_service/motion/source_motion.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // Where one SMPL-X joint is in a source rig: lerp(position(a), position(b), t).
 struct JointSource {
@@ -56,4 +56,4 @@ Clip Retarget(const SourceMotion& motion, const RigTable& rig, const Skeleton& s
 // rig. Throws MocapError naming the file when no rig table matches.
 Clip LoadClip(const std::filesystem::path& path, const Skeleton& skeleton);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

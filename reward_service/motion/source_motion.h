@@ -9,7 +9,7 @@
 
 #include "reward_service/skeleton/rotation.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct SourceMotion {
   std::string source;               // file it came from (for messages)
@@ -29,4 +29,4 @@ class MocapError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

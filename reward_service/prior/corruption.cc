@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -22,7 +22,7 @@ double Uniform(std::mt19937_64& rng, double lo, double hi) {
 Mat3 RandomSmallRotation(std::mt19937_64& rng, double sigma) {
   std::normal_distribution<double> n(0, sigma);
   const Vec3 v{n(rng), n(rng), n(rng)};
-  return AxisAngle(v, Norm(v));
+  return AxisAngle(v, v.norm());
 }
 
 void JointNoise(std::vector<BodyPose>& w, int valid, double sigma, bool per_frame, double p_joint,
@@ -83,12 +83,12 @@ void Tip(std::vector<BodyPose>& w, int valid, double angle, bool ramp, std::mt19
   const Vec3 axis{std::cos(az), std::sin(az), 0};
   const int start = ramp ? std::uniform_int_distribution<int>(0, std::max(0, valid - 10))(rng) : 0;
   const int ramp_frames = ramp ? std::uniform_int_distribution<int>(10, 60)(rng) : 1;
-  const double pelvis_z = w[0].root.z;
+  const double pelvis_z = w[0].root.z();
   for (int f = start; f < valid; ++f) {
     const double k = ramp ? std::min(1.0, static_cast<double>(f - start + 1) / ramp_frames) : 1.0;
     const double a = angle * k;
     w[f].local[kPelvis] = AxisAngle(axis, a) * w[f].local[kPelvis];
-    if (ramp) w[f].root.z -= (1 - std::cos(a)) * 0.6 * pelvis_z;
+    if (ramp) w[f].root.z() -= (1 - std::cos(a)) * 0.6 * pelvis_z;
   }
 }
 
@@ -149,4 +149,4 @@ void CorruptForTest(std::vector<BodyPose>& w, int valid, TestCorruption kind,
   }
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -17,7 +17,7 @@
 #include "common/config.h"
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct CorruptionConfig {
   double p_clean = 0.25;  // windows left as they are
@@ -84,4 +84,4 @@ void CorruptForTraining(std::vector<BodyPose>& window, int valid, const Corrupti
 void CorruptForTest(std::vector<BodyPose>& window, int valid, TestCorruption kind,
                     std::mt19937_64& rng);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

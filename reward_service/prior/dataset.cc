@@ -8,7 +8,7 @@
 #include "reward_service/motion/representation.h"
 #include "reward_service/motion/retarget.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 bool Contains(const std::vector<std::string>& v, const std::string& s) {
@@ -118,4 +118,4 @@ void EncodeWindow(const Skeleton& skeleton, const std::vector<BodyPose>& poses, 
   }
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

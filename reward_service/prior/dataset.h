@@ -14,7 +14,7 @@
 #include "reward_service/motion/clip.h"
 #include "reward_service/prior/corruption.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct CorpusConfig {
   // Folders under `mocap_dir` whose .bvh / .amc files are read (one rig table per file, detected),
@@ -88,4 +88,4 @@ void SampleWindow(const std::vector<Clip>& clips, int frames, double p_short, st
 void EncodeWindow(const Skeleton& skeleton, const std::vector<BodyPose>& poses, int valid,
                   const BodyState& frame0_of, std::span<float> out);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

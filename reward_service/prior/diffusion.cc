@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 std::vector<double> CosineAlphaBar(int steps) {
   auto f = [&](double t) {
@@ -30,4 +30,4 @@ std::vector<int> DdimTimesteps(int steps, int count) {
   return ts;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // alpha_bar[t] for t = 0 .. steps-1.
 std::vector<double> CosineAlphaBar(int steps);
@@ -13,4 +13,4 @@ std::vector<double> CosineAlphaBar(int steps);
 // `count` step indices from steps-1 down to 0, evenly spaced (DDIM's sub-sequence tau).
 std::vector<int> DdimTimesteps(int steps, int count);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

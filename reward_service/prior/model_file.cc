@@ -6,7 +6,7 @@
 
 #include "common/checksum.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -29,7 +29,7 @@ void WriteModelFile(const std::filesystem::path& path, const PriorModelData& m) 
   for (int j = 0; j < kNumJoints; ++j) {
     h["skeleton"]["joints"].push_back({{"name", kJointNames[j]},
                                        {"parent", kParents[j]},
-                                       {"rest", {m.rest[j].x, m.rest[j].y, m.rest[j].z}}});
+                                       {"rest", {m.rest[j].x(), m.rest[j].y(), m.rest[j].z()}}});
   }
   h["features"] = m.features;
   h["projection"] = m.projection;
@@ -160,4 +160,4 @@ PriorModelData ReadModelFile(const std::filesystem::path& path) {
   return m;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -23,7 +23,7 @@
 #include "reward_service/prior/prior_config.h"
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr uint32_t kModelFormatVersion = 1;
 // The projection the training data went through (robot_to_human.h ProjectToRobotJoints): "robot"
@@ -61,4 +61,4 @@ struct PriorModelData {
 void WriteModelFile(const std::filesystem::path& path, const PriorModelData& model);
 PriorModelData ReadModelFile(const std::filesystem::path& path);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

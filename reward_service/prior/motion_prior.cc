@@ -11,7 +11,7 @@
 #include "reward_service/prior/network.h"
 #include "reward_service/prior/weights.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct MotionPrior::Impl {
   PriorModelData data;
@@ -168,4 +168,4 @@ void MotionPrior::Reconstruct(std::span<const float> cond_in, std::span<const ui
   std::memcpy(out.data(), result.data_ptr<float>(), n * sizeof(float));
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

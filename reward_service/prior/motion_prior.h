@@ -21,7 +21,7 @@
 
 #include "reward_service/prior/model_file.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct PriorOptions {
   std::string model_file;  // empty: the committed default (reward_service/models/default.flamprior)
@@ -80,4 +80,4 @@ class MotionPrior {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 DenoiserImpl::DenoiserImpl(const NetworkConfig& c, int features)
     : config_(c), features_(features), tokens_(c.frames / c.patch) {
@@ -73,4 +73,4 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   return cond + out.reshape({b, config_.frames, features_});
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -12,7 +12,7 @@
 
 #include "reward_service/prior/prior_config.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 class DenoiserImpl : public torch::nn::Module {
  public:
@@ -42,4 +42,4 @@ class DenoiserImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Denoiser);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -5,7 +5,7 @@
 
 #include "common/config.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct NetworkConfig {
   int frames = 145;  // window length l_s (paper Table I)
@@ -41,4 +41,4 @@ struct DiffusionConfig {
   }
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string_view>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -53,7 +53,7 @@ Feet MeasureFeet(const RobotToHuman& mapping, const RobotPose& q) {
   const auto& rest = mapping.skeleton().rest_positions();
   double lowest = 1e9;
   for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) {
-    lowest = std::min(lowest, s.position[j].z - rest[j].z);
+    lowest = std::min(lowest, s.position[j].z() - rest[j].z());
   }
   return {lowest, (s.position[kLeftAnkle] + s.position[kRightAnkle]) * 0.5};
 }
@@ -177,8 +177,8 @@ void SampleH1Window(const RobotToHuman& mapping, int frames, double p_sit, std::
     // Feet on the floor, and where they were in the first frame (no sliding).
     const Feet feet = MeasureFeet(mapping, q);
     if (f == 0) feet0 = feet.middle;
-    q[msg::kPoseBasePos] += static_cast<float>(feet0.x - feet.middle.x);
-    q[msg::kPoseBasePos + 1] += static_cast<float>(feet0.y - feet.middle.y);
+    q[msg::kPoseBasePos] += static_cast<float>(feet0.x() - feet.middle.x());
+    q[msg::kPoseBasePos + 1] += static_cast<float>(feet0.y() - feet.middle.y());
     q[msg::kPoseBasePos + 2] -= static_cast<float>(feet.lowest);
     mapping.Map(q, out[static_cast<size_t>(f)], state);
   }
@@ -197,10 +197,10 @@ void BendElbows(std::vector<BodyPose>& w, int valid, std::mt19937_64& rng) {
     const double target = Uniform(rng, 50, 110) * kDeg;
     for (int f = 0; f < valid; ++f) {
       Mat3& l = w[static_cast<size_t>(f)].local[elbow];
-      const double flexion = axis_sign * std::atan2(l.m[1][0] - l.m[0][1], l.m[0][0] + l.m[1][1]);
+      const double flexion = axis_sign * std::atan2(l(1, 0) - l(0, 1), l(0, 0) + l(1, 1));
       l = RotZ(axis_sign * (target - flexion)) * l;
     }
   }
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -17,7 +17,7 @@
 #include "reward_service/mapping/robot_to_human.h"
 #include "reward_service/motion/clip.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 using RobotPose = std::array<float, msg::kRobotPoseDim>;
 
@@ -74,4 +74,4 @@ void FreezeFrom(std::vector<BodyPose>& window, int from, int valid);
 // in the first `valid` frames.
 void BendElbows(std::vector<BodyPose>& window, int valid, std::mt19937_64& rng);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

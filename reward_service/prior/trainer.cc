@@ -16,7 +16,7 @@
 #include "reward_service/prior/weights.h"
 #include "reward_service/reward/separation.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 namespace {
 
@@ -234,4 +234,4 @@ std::string TrainPrior(const TrainConfig& c) {
   return report;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -13,7 +13,7 @@
 #include "reward_service/prior/stable_windows.h"
 #include "reward_service/reward/stabilizing_reward.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct TrainConfig {
   std::string mocap_dir = "../shared/mocap";
@@ -80,4 +80,4 @@ struct TrainConfig {
 // Runs the whole training; returns the held-out report as JSON. Throws on bad input.
 std::string TrainPrior(const TrainConfig& config);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -2,7 +2,7 @@
 
 #include <map>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 std::vector<NamedTensor> SaveWeights(const torch::nn::Module& module) {
   std::vector<NamedTensor> out;
@@ -42,4 +42,4 @@ void LoadWeights(torch::nn::Module& module, const std::vector<NamedTensor>& tens
   }
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -8,7 +8,7 @@
 
 #include "reward_service/prior/model_file.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 std::vector<NamedTensor> SaveWeights(const torch::nn::Module& module);
 // Strict: every parameter must be present with its shape, and no extra tensors. Throws
@@ -16,4 +16,4 @@ std::vector<NamedTensor> SaveWeights(const torch::nn::Module& module);
 void LoadWeights(torch::nn::Module& module, const std::vector<NamedTensor>& tensors,
                  const std::string& model_name);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -10,7 +10,7 @@
 #include "render/video_writer.h"
 #include "reward_service/skeleton/skeleton.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 using render::Rgb;
@@ -34,8 +34,8 @@ void DrawFigure(render::Image& img, int ox, int oy, const RewardViewOptions& o,
   const double scale = 0.85 * o.panel_height / 2.0;  // px per m: 2 m fill 85% of the height
   const double floor_y = oy + 0.93 * o.panel_height;
   auto project = [&](const Vec3& v) {
-    const double u = -std::sin(az) * v.x + std::cos(az) * v.y;  // screen right
-    return std::pair<double, double>(ox + o.panel_width / 2.0 + u * scale, floor_y - v.z * scale);
+    const double u = -std::sin(az) * v.x() + std::cos(az) * v.y();  // screen right
+    return std::pair<double, double>(ox + o.panel_width / 2.0 + u * scale, floor_y - v.z() * scale);
   };
   render::DrawLine(img, ox + 10, floor_y, ox + o.panel_width - 10, floor_y, 2, kFloor);
   const double width = std::max(3.0, o.panel_height / 90.0);
@@ -104,4 +104,4 @@ RewardViewFiles WriteRewardView(const ScoreOutput& scored, int joints_compared,
   return files;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -10,7 +10,7 @@
 #include "render/image.h"
 #include "reward_service/reward/score_file.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct RewardViewOptions {
   int panel_width = 320;    // each figure's panel (px, even)
@@ -34,4 +34,4 @@ RewardViewFiles WriteRewardView(const ScoreOutput& scored, int joints_compared,
                                 const std::filesystem::path& prefix,
                                 const RewardViewOptions& options = {});
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -10,7 +10,7 @@
 #include "common/segment_file.h"
 #include "reward_service/motion/retarget.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem::path& out_prefix,
                       SegmentLabeler& labeler, uint64_t run_seed, int segment_steps) {
@@ -94,4 +94,4 @@ ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem:
   return out;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

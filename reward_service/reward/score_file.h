@@ -12,7 +12,7 @@
 
 #include "reward_service/reward/segment_labeler.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct ScoreOutput {
   std::filesystem::path csv;
@@ -31,4 +31,4 @@ struct ScoreOutput {
 ScoreOutput ScoreFile(const std::filesystem::path& input, const std::filesystem::path& out_prefix,
                       SegmentLabeler& labeler, uint64_t run_seed, int segment_steps = 145);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

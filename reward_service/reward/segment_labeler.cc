@@ -5,7 +5,7 @@
 
 #include "common/seed.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 uint64_t SegmentSeed(uint64_t run_seed, uint32_t actor_id, uint64_t episode_id,
                      uint32_t segment_index) {
@@ -156,4 +156,4 @@ void LabelEpisode(SegmentLabeler& labeler, std::span<const float> poses,
   }
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

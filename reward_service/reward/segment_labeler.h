@@ -18,7 +18,7 @@
 #include "reward_service/mapping/robot_to_human.h"
 #include "reward_service/reward/window_scorer.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // Seed of a segment's prior noise, from the run seed and the segment's identity only (the reward
 // service and flam-train-local label alike with it).
@@ -91,4 +91,4 @@ class SegmentLabeler {
   bool keep_views_ = false;
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

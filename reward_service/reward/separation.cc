@@ -6,7 +6,7 @@
 #include "common/seed.h"
 #include "reward_service/prior/dataset.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 double Auroc(const std::vector<float>& pos, const std::vector<float>& neg) {
   if (pos.empty() || neg.empty()) return 0.5;
@@ -135,4 +135,4 @@ std::string SeparationResult::ToJson() const {
   return j.dump();
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

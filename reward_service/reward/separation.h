@@ -13,7 +13,7 @@
 #include "reward_service/prior/corruption.h"
 #include "reward_service/reward/window_scorer.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 struct SeparationGroup {
   int64_t frames = 0;         // frames per condition
@@ -42,4 +42,4 @@ SeparationResult EvaluateSeparation(WindowScorer& scorer, const std::vector<Clip
                                     int windows, uint64_t seed,
                                     const CorruptionConfig& training_mix = {});
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

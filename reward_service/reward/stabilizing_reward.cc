@@ -5,7 +5,7 @@
 #include "reward_service/mapping/human_to_robot.h"
 #include "tasks/catalogue.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 bool LookupTask(std::string_view task_id, TaskRewardParams& out) {
   const tasks::TaskEntry* e = tasks::TryFindTask(task_id);
@@ -41,12 +41,12 @@ double JointDistanceSq(const RewardConfig& c, const JointPoses& a, const JointPo
   double rot = 0;
   for (int col = 0; col < 2; ++col) {
     for (int r = 0; r < 3; ++r) {
-      const double d = a.rotation[j].m[r][col] - b.rotation[j].m[r][col];
+      const double d = a.rotation[j](r, col) - b.rotation[j](r, col);
       rot += d * d;
     }
   }
   const Vec3 dp = a.position[j] - b.position[j];
-  return c.rotation_weight * rot + Dot(dp, dp) / (c.position_unit_m * c.position_unit_m);
+  return c.rotation_weight * rot + dp.dot(dp) / (c.position_unit_m * c.position_unit_m);
 }
 
 FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses& mapped,
@@ -87,4 +87,4 @@ FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses
   return s;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -29,7 +29,7 @@
 #include "common/flam_reward.h"
 #include "reward_service/motion/representation.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // Eq. 4's comparison.
 enum class Distance { kWorldPose, kJointAngles };
@@ -119,4 +119,4 @@ using JointMarks = std::array<int8_t, kNumJoints>;
 FrameScore ScoreFrame(const RewardConfig& c, Distance distance, const JointPoses& mapped,
                       const JointPoses& reconstructed, JointMarks* marks = nullptr);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 void WindowScorer::Score(const std::vector<std::vector<BodyState>>& windows,
                          std::span<const uint64_t> seeds, std::vector<std::vector<FrameScore>>& out,
@@ -60,4 +60,4 @@ std::vector<WindowSpan> TileWindows(int begin, int end, int window) {
   return spans;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -10,7 +10,7 @@
 #include "reward_service/prior/motion_prior.h"
 #include "reward_service/reward/stabilizing_reward.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // What the prior made of one frame, for pictures (the reward view): joint positions of the mapped
 // pose and of its reconstruction in the window's canonical frame (x, y relative to the pelvis of
@@ -54,4 +54,4 @@ struct WindowSpan {
 };
 std::vector<WindowSpan> TileWindows(int begin, int end, int window);
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

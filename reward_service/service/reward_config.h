@@ -11,7 +11,7 @@
 #include "reward_service/prior/motion_prior.h"
 #include "reward_service/reward/stabilizing_reward.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // DDIM steps the service samples with unless the config says otherwise: 4 label ~2x as many
 // segments per second as the default model's 8 with the same held-out separation (bench/reward;
@@ -75,4 +75,4 @@ struct OfflineRewardConfig {
   }
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -11,11 +11,11 @@
 #include "common/metrics.h"
 #include "common/shutdown.h"
 #include "idl/labelled_segment.h"
-#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "reward_service/reward/segment_labeler.h"
+#include "transport/status/status_publisher.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace names = msg::status;
 
 Shard ParseShard(const std::string& text) {
@@ -374,4 +374,4 @@ int RunRewardService(const RewardProcessConfig& config, int metrics_port,
   return 0;
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -1,8 +1,8 @@
 // flam-reward's service mode: subscribes to flam/segments, labels segments with the stabilizing
 // reward (batched, on worker threads that each own a prior), publishes flam/labelled, and its
-// status on flam/status (idl/status). Malformed samples are rejected and counted by the transport;
-// this service adds its own rejections (kUnknownTask: no lambda/q for the task; kSizeMismatch:
-// pose_dim is not the robot pose layout) to the same counts and keeps running.
+// status on flam/status (transport/status). Malformed samples are rejected and counted by the
+// transport; this service adds its own rejections (kUnknownTask: no lambda/q for the task;
+// kSizeMismatch: pose_dim is not the robot pose layout) to the same counts and keeps running.
 //
 // Configuration: the `reward` section of the shared run file (RewardSection) plus the `run` and
 // `transport` sections every process reads; the other processes' sections are ignored, so one run
@@ -28,10 +28,10 @@
 
 #include "common/config.h"
 #include "common/run_config.h"
-#include "idl/transport/transport.h"
 #include "reward_service/service/reward_config.h"
+#include "transport/transport.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 // flam-reward's configuration (service and --score modes).
 struct RewardProcessConfig {
@@ -59,4 +59,4 @@ Shard ParseShard(const std::string& text);
 int RunRewardService(const RewardProcessConfig& config, int metrics_port = -1,
                      const std::string& metrics_bind = "127.0.0.1");
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

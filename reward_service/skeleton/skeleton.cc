@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 int JointIndex(std::string_view name) {
   for (int j = 0; j < kNumJoints; ++j) {
@@ -86,16 +86,16 @@ Skeleton Skeleton::FromRestJointsFile(const std::filesystem::path& path) {
     }
   }
   // Height estimate: head joint is at 0.920H in Winter's proportions; floor below the toes.
-  double min_z = rest[0].z;
-  for (const auto& p : rest) min_z = std::min(min_z, p.z);
-  const double head_above_toe = rest[kHead].z - min_z;
+  double min_z = rest[0].z();
+  for (const auto& p : rest) min_z = std::min(min_z, p.z());
+  const double head_above_toe = rest[kHead].z() - min_z;
   const double height = head_above_toe / (0.920 - 0.013);
   if (!(height > 0.5 && height < 2.5)) {
     throw std::runtime_error(path.string() + ": implausible body height " + std::to_string(height) +
                              " m (head above toes " + std::to_string(head_above_toe) +
                              " m); are the units metres?");
   }
-  const Vec3 shift{-rest[0].x, -rest[0].y, 0.013 * height - min_z};
+  const Vec3 shift{-rest[0].x(), -rest[0].y(), 0.013 * height - min_z};
   for (auto& p : rest) p += shift;
   return FromRestPositions(rest, height);
 }
@@ -113,7 +113,7 @@ void Skeleton::ForwardKinematics(const BodyPose& pose, BodyState& out) const {
 void Skeleton::LocalFromGlobal(const std::array<Mat3, kNumJoints>& global,
                                std::array<Mat3, kNumJoints>& local) {
   local[0] = global[0];
-  for (int j = 1; j < kNumJoints; ++j) local[j] = global[kParents[j]].Transposed() * global[j];
+  for (int j = 1; j < kNumJoints; ++j) local[j] = global[kParents[j]].transpose() * global[j];
 }
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -15,7 +15,7 @@
 
 #include "reward_service/skeleton/rotation.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 
 inline constexpr int kNumJoints = 22;
 
@@ -63,13 +63,15 @@ int JointIndex(std::string_view name);
 
 // Pose of the whole body at one instant.
 struct BodyPose {
-  Vec3 root;                           // pelvis position, world frame (m)
-  std::array<Mat3, kNumJoints> local;  // rotation of each joint relative to its parent's frame
+  Vec3 root;  // pelvis position, world frame (m)
+  std::array<Mat3, kNumJoints> local =
+      Identities<kNumJoints>();  // rotation of each joint relative to its parent's frame
 };
 
 // Result of forward kinematics.
 struct BodyState {
-  std::array<Mat3, kNumJoints> global;    // world rotation of each joint's frame
+  std::array<Mat3, kNumJoints> global =
+      Identities<kNumJoints>();           // world rotation of each joint's frame
   std::array<Vec3, kNumJoints> position;  // world position of each joint (m)
 };
 
@@ -92,7 +94,7 @@ class Skeleton {
   const std::array<Vec3, kNumJoints>& rest_positions() const { return rest_; }
   // Offset of joint j from its parent in the rest pose (world axes; zero for the pelvis).
   const Vec3& offset(int j) const { return offset_[j]; }
-  double BoneLength(int j) const { return Norm(offset_[j]); }
+  double BoneLength(int j) const { return offset_[j].norm(); }
 
   // Forward kinematics: global rotation G_j = G_parent * L_j, position
   // p_j = p_parent + G_parent * offset_j.
@@ -108,4 +110,4 @@ class Skeleton {
   std::array<Vec3, kNumJoints> offset_{};
 };
 
-}  // namespace flam::reward
+}  // namespace flam::reward_service

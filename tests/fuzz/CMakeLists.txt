@@ -48,7 +48,7 @@ flam_fuzzer(run_file_fuzzer
   DEPS flam_transport flam_common)
 
 # The seed corpus maker (not a fuzzer): make_seeds DIR.
-add_executable(make_seeds make_seeds.cc ${src}/tests/idl/test_samples.cc
+add_executable(make_seeds make_seeds.cc ${src}/tests/transport/test_samples.cc
   ${src}/reward_service/prior/model_file.cc ${src}/reward_service/skeleton/skeleton.cc
   ${src}/reward_service/skeleton/rotation.cc ${src}/learner/tdmpc2/replay_buffer.cc
   ${src}/learner/service/checkpoint_store.cc)

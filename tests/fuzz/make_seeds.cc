@@ -11,7 +11,7 @@
 #include "learner/service/checkpoint_store.h"
 #include "learner/tdmpc2/replay_buffer.h"
 #include "reward_service/prior/model_file.h"
-#include "tests/idl/test_samples.h"
+#include "tests/transport/test_samples.h"
 
 namespace {
 
@@ -116,16 +116,16 @@ int main(int argc, char** argv) {
 
   const fs::path tmp = fs::temp_directory_path() / "flam-make-seeds";
   fs::create_directories(tmp);
-  reward::PriorModelData model;
+  reward_service::PriorModelData model;
   model.version = "fuzz-seed";
   model.skeleton_height = 1.7;
   model.features = 4;
-  model.projection = reward::kProjection;
+  model.projection = reward_service::kProjection;
   model.mean = {0, 0, 0, 0};
   model.std = {1, 1, 1, 1};
   model.training_json = "{}";
   model.tensors.push_back({"w", {2, 2}, {1, 2, 3, 4}});
-  reward::WriteModelFile(tmp / "model", model);
+  reward_service::WriteModelFile(tmp / "model", model);
   Write(dir / "model_file_fuzzer" / "model", std::string(1, 0) + ReadAll(tmp / "model"));
 
   learner::ReplayBuffer buffer(3, 2, 64, 3);

@@ -17,14 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     if (data[0] % 2 == 0) {
       flam::fuzz::MemoryFile bvh(data + 1, size - 1);
-      flam::reward::ReadBvh(bvh.path());
+      flam::reward_service::ReadBvh(bvh.path());
     } else {
       const auto [asf_text, amc_text] = flam::fuzz::Split(data + 1, size - 1, kAmcSeparator);
       flam::fuzz::MemoryFile asf(asf_text.data(), asf_text.size());
       flam::fuzz::MemoryFile amc(amc_text.data(), amc_text.size());
-      flam::reward::ReadAsfAmc(asf.path(), amc.path());
+      flam::reward_service::ReadAsfAmc(asf.path(), amc.path());
     }
-  } catch (const flam::reward::MocapError&) {
+  } catch (const flam::reward_service::MocapError&) {
   }
   return 0;
 }

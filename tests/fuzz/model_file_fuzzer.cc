@@ -13,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (data[0] % 2 == 1) bytes = flam::fuzz::WithTrailingChecksum(bytes);
   flam::fuzz::MemoryFile file(bytes.data(), bytes.size());
   try {
-    flam::reward::ReadModelFile(file.path());
-  } catch (const flam::reward::ModelFileError&) {
+    flam::reward_service::ReadModelFile(file.path());
+  } catch (const flam::reward_service::ModelFileError&) {
   }
   return 0;
 }

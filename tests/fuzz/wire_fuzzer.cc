@@ -1,7 +1,7 @@
 // Hostile DDS samples: the first byte picks the wire type, the rest is its serialized sample (CDR
 // encapsulation + XCDR1) as a reader receives it. The bytes go through the deserialization every
-// reader uses (Fast CDR into the message class, idl/transport/cyclone/convert.h) and then through
-// the transport's validation (idl/transport/validation.h). Neither may crash, hang or allocate
+// reader uses (Fast CDR into the message class, transport/cyclone/convert.h) and then through
+// the transport's validation (transport/validation.h). Neither may crash, hang or allocate
 // beyond the input's size; a sample that deserializes and validates is re-serialized and must read
 // back equal.
 #include <cstddef>
@@ -9,9 +9,9 @@
 #include <span>
 #include <vector>
 
-#include "idl/transport/cyclone/convert.h"
-#include "idl/transport/validation.h"
-#include "tests/idl/test_samples.h"
+#include "tests/transport/test_samples.h"
+#include "transport/cyclone/convert.h"
+#include "transport/validation.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace flam::reward::testing {
+namespace flam::reward_service::testing {
 
 // ../shared (FLAM_SHARED_DIR, set by ctest; else <repo>/../shared); empty when absent.
 inline std::filesystem::path SharedDir() {
@@ -17,8 +17,8 @@ inline std::filesystem::path SharedDir() {
   return std::filesystem::exists(p / "mocap") ? p : std::filesystem::path();
 }
 
-#define FLAM_REQUIRE_SHARED(dir)                         \
-  const auto dir = ::flam::reward::testing::SharedDir(); \
+#define FLAM_REQUIRE_SHARED(dir)                                 \
+  const auto dir = ::flam::reward_service::testing::SharedDir(); \
   if (dir.empty()) GTEST_SKIP() << "shared reference data (FLAM_SHARED_DIR) is absent"
 
-}  // namespace flam::reward::testing
+}  // namespace flam::reward_service::testing

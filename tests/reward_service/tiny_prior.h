@@ -8,7 +8,7 @@
 #include "reward_service/prior/network.h"
 #include "reward_service/prior/weights.h"
 
-namespace flam::reward::testing {
+namespace flam::reward_service::testing {
 
 // A prior whose denoiser is a 1-layer, 16-wide transformer with random (seeded) weights, including
 // the output head, so its reconstructions differ from the input and depend on the noise.
@@ -44,4 +44,4 @@ inline PriorModelData TinyPrior(uint64_t seed = 3) {
   return m;
 }
 
-}  // namespace flam::reward::testing
+}  // namespace flam::reward_service::testing

@@ -1,4 +1,7 @@
-# Style gates (.clang-format, .clang-tidy) as ctest tests, so .ci/run checks them.
+# Style gates (.clang-format, .clang-tidy, namespaces that follow folders) as ctest tests, so
+# .ci/run checks them.
+add_test(NAME style.layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_style.sh layout ${PROJECT_SOURCE_DIR})
+set_tests_properties(style.layout PROPERTIES LABELS style TIMEOUT 300)
 find_program(FLAM_CLANG_FORMAT clang-format)
 find_program(FLAM_CLANG_TIDY clang-tidy)
 if(FLAM_CLANG_FORMAT)

@@ -1,4 +1,4 @@
-# System tests (issue 6): the real executables started by the real launcher (deploy/flam), on
+# System tests: the real executables started by the real launcher (deploy/flam), on
 # loopback or in network namespaces the tests make, watched with `flam-top --once --json`. Each test
 # has its own run name, DDS domain (121-125) and run folder, so `ctest -j2` never mixes them.
 # foreign_publisher is the "foreign process" of the bad-input check.

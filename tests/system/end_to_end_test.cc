@@ -1,5 +1,5 @@
 // The whole system on loopback, started by the launcher: `deploy/flam up` with 2 actors, the real
-// reward service and a learner with a tiny model. One run serves three checks of issue 6:
+// reward service and a learner with a tiny model. One run serves three checks:
 //  1. end to end: segments reach the reward service, labelled segments reach the learner, updates
 //     run, every actor's weights version rises, and flam-top reports all four processes;
 //  2. bad input: a foreign process publishes garbage segments, a segment of an unknown task and
@@ -255,7 +255,7 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
       },
       kWait, &last);
   ASSERT_TRUE(back.has_value()) << "the restarted actor 1 never got weights:\n" << last;
-  // Issue 6: the restarted actor receives the newest weights within 2 s (measured by the actor,
+  // The restarted actor receives the newest weights within 2 s (measured by the actor,
   // from subscribing to the first weights accepted).
   EXPECT_LT(back->Metric("actor", 1, "weights_wait_ms"), 2000) << back->Dump();
   const std::regex first_weights(R"(actor 1: first weights: version (\d+))");

@@ -1,8 +1,8 @@
-// Faults of issue 6, each in a run of its own started by the launcher (tiny model, loopback):
+// Faults, each in a run of its own started by the launcher (tiny model, loopback):
 //  - kill -9 the reward service and restart it: no segment is lost and none is trained on twice,
 //    which the learner's ingest counters prove (no gaps; segments received minus duplicates equals
 //    what the actors sent). The premise is the writers' history bound: a restarted reader recovers
-//    the newest kSegmentHistory = 64 segments per actor (idl/transport/topics.h), so each actor
+//    the newest kSegmentHistory = 64 segments per actor (transport/topics.h), so each actor
 //    must publish fewer than that while no reward service reads;
 //  - a mixed-vendor run (actors on Cyclone DDS, reward service and learner on Fast DDS) whose
 //    learner is killed with -9 and restarted with --resume: updates, weights version and replay
@@ -38,7 +38,7 @@ using namespace std::chrono_literals;
 
 constexpr auto kWait = 120s;
 constexpr int kSeedSteps = 300;      // TinyRunYaml's learner.seed_steps
-constexpr int kSegmentHistory = 64;  // idl/transport/topics.h
+constexpr int kSegmentHistory = 64;  // transport/topics.h
 
 bool Trained(const Snapshot& s) {
   return s.Metric("learner", 0, "updates") > kSeedSteps && s.WeightsVersion("actor", 0) >= 2 &&

@@ -40,9 +40,9 @@
 #include <limits>
 #include <thread>
 
-#include "idl/transport/transport.h"
-#include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
+#include "tests/transport/test_samples.h"
+#include "transport/transport.h"
 
 namespace {
 
@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
     }
     if (kind == "status-spam") return Publish(participant, StatusSpam(), readers, seconds);
     if (kind == "flood-labelled") return Flood(participant, task, readers, seconds);
-    // H1: 51 observations, 19 actions (actors/sim/registry.h).
+    // H1: 51 observations, 19 actions (tasks/catalogue.cc).
     if (kind == "foreign-weights") {
       return Publish(participant, std::vector{Weights(task, 51, 19, kForeignLearner, 2)}, readers);
     }

@@ -1,4 +1,4 @@
-// deploy/profiles/ mirror what idl/transport sets programmatically for a default TransportConfig:
+// deploy/profiles/ mirror what transport sets programmatically for a default TransportConfig:
 // cyclonedds.xml is the configuration the Cyclone backend generates (the same XML once comments and
 // layout are dropped) and Cyclone accepts it; fastdds.xml's participant profile has the participant
 // QoS of MakeParticipantQos, its endpoint profiles the writer and reader QoS of every topic
@@ -15,9 +15,9 @@
 #include <regex>
 #include <sstream>
 
-#include "idl/transport/cyclone/config_xml.h"
-#include "idl/transport/fastdds/participant_qos.h"
 #include "tests/system/system_run.h"
+#include "transport/cyclone/config_xml.h"
+#include "transport/fastdds/participant_qos.h"
 
 namespace flam::system_test {
 namespace {

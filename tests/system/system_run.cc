@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "common/child_process.h"
-#include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
+#include "tests/transport/test_samples.h"
 
 namespace flam::system_test {
 namespace {

@@ -15,11 +15,11 @@
 #include "actors/sim/registry.h"
 #include "common/child_process.h"
 #include "common/shutdown.h"
-#include "idl/status/status_publisher.h"
 #include "idl/status_names.h"
 #include "render/video_writer.h"
-#include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
+#include "tests/transport/test_samples.h"
+#include "transport/status/status_publisher.h"
 
 namespace flam::actor {
 namespace {

@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "idl/transport/validation.h"
+#include "transport/validation.h"
 
 namespace flam::actor {
 namespace {

@@ -98,7 +98,8 @@ TEST_F(H1ModelTest, ActuatorsAreTheReferenceServos) {
 }
 
 TEST_F(H1ModelTest, BodyAndSitePositionsMatchInAHundredRandomConfigurations) {
-  EXPECT_LT(testing::MaxBodyAndSiteGap(b(), r(), 100, 2024), 1e-6);  // issue 3: within 1e-6 m
+  EXPECT_LT(testing::MaxBodyAndSiteGap(b(), r(), 100, 2024),
+            1e-6);  // the reference model's geometry within 1e-6 m
 }
 
 TEST_F(H1ModelTest, CollisionGeometryIsPrimitiveAndIsWhatTheFitGives) {

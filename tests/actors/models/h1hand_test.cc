@@ -137,7 +137,8 @@ TEST_F(H1HandModelTest, ActuatorsAreTheReferenceServosInTheReferenceOrder) {
 }
 
 TEST_F(H1HandModelTest, BodyAndSitePositionsMatchInAHundredRandomConfigurations) {
-  EXPECT_LT(testing::MaxBodyAndSiteGap(b(), r(), 100, 2025), 1e-6);  // issue 7: within 1e-6 m
+  EXPECT_LT(testing::MaxBodyAndSiteGap(b(), r(), 100, 2025),
+            1e-6);  // the reference model's geometry within 1e-6 m
 }
 
 TEST_F(H1HandModelTest, KeepsTheReferenceContactExcludes) {

@@ -14,7 +14,7 @@
 
 #include "tests/actors/test_support.h"
 
-namespace flam::sim::tools {
+namespace flam::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -89,8 +89,8 @@ TEST(CollisionFitTest, ReadsBinaryStlsEvenWhenTheirHeaderSaysSolid) {
 }
 
 TEST(CollisionFitTest, RoundedGeomsStillContainEveryReferenceVertex) {
-  const auto assets = testing::HumanoidBenchAssets();
-  if (!assets) GTEST_SKIP() << testing::NoAssetsMessage();
+  const auto assets = sim::testing::HumanoidBenchAssets();
+  if (!assets) GTEST_SKIP() << sim::testing::NoAssetsMessage();
   for (const char* mesh : {"left_knee_link", "torso_link", "right_ankle_link"}) {
     const auto v = ReadStlVertices(*assets / "h1" / "assets" / (std::string(mesh) + ".stl"));
     for (auto type : {PrimitiveType::kBox, PrimitiveType::kCapsule, PrimitiveType::kCylinder}) {
@@ -164,4 +164,4 @@ TEST(CollisionFitTest, RejectsBadMarkers) {
 }
 
 }  // namespace
-}  // namespace flam::sim::tools
+}  // namespace flam::tools

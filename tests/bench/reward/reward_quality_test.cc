@@ -15,13 +15,13 @@ namespace {
 // the default distance (docs/reward.md, "Measuring the reward"). No ../shared: the rollouts are
 // simulated here; flam-bench-reward --quality runs the same measurement at full size.
 TEST(RewardQuality, TheDefaultRewardPaysAStableH1AndNotAFallenOne) {
-  reward::SetTorchThreads(1);
-  reward::PriorOptions prior_options;
-  prior_options.sample_steps = reward::kServiceSampleSteps;
-  auto prior = reward::MotionPrior::Load(prior_options);
+  reward_service::SetTorchThreads(1);
+  reward_service::PriorOptions prior_options;
+  prior_options.sample_steps = reward_service::kServiceSampleSteps;
+  auto prior = reward_service::MotionPrior::Load(prior_options);
   QualityOptions options;
   options.supported_episodes = 4;
-  const reward::RewardConfig config;  // the default distance
+  const reward_service::RewardConfig config;  // the default distance
   const nlohmann::json q = MeasureRewardQuality(*prior, config, options);
   std::cout << config.distance << ": " << q.dump() << "\n";
   EXPECT_EQ(CheckRewardQuality(q), "");
@@ -30,11 +30,11 @@ TEST(RewardQuality, TheDefaultRewardPaysAStableH1AndNotAFallenOne) {
 }
 
 TEST(RewardQuality, TheOtherDistanceIsMeasuredBesideIt) {
-  reward::SetTorchThreads(1);
-  reward::PriorOptions prior_options;
-  prior_options.sample_steps = reward::kServiceSampleSteps;
-  auto prior = reward::MotionPrior::Load(prior_options);
-  reward::RewardConfig config;
+  reward_service::SetTorchThreads(1);
+  reward_service::PriorOptions prior_options;
+  prior_options.sample_steps = reward_service::kServiceSampleSteps;
+  auto prior = reward_service::MotionPrior::Load(prior_options);
+  reward_service::RewardConfig config;
   config.distance = config.distance == "world_pose" ? "joint_angles" : "world_pose";
   QualityOptions options;
   options.supported_episodes = 2;
@@ -50,7 +50,7 @@ TEST(RewardQuality, TheMappingsJointRangesAreTheSimulatedH1s) {
   // F_M's table (reward_service/mapping) against the MJCF the actors load.
   const auto env = sim::MakeEnv("h1hand-stand-v0");
   const mjModel& m = env->model();
-  for (const auto& joint : reward::kRobotJoints) {
+  for (const auto& joint : reward_service::kRobotJoints) {
     const int j = mj_name2id(&m, mjOBJ_JOINT, std::string(joint.name).c_str());
     ASSERT_GE(j, 0) << joint.name;
     EXPECT_NEAR(joint.lo, m.jnt_range[2 * j], 1e-9) << joint.name;

@@ -48,17 +48,17 @@ TEST(FlamEpisodeLabelerTest, LabelsSegmentsAsTheRewardServiceWouldWithEquationSe
 
   // The second segment (steps kSeg..) labelled directly by the reward library, with the reward
   // service's seed for actor 0, episode 4, segment 1.
-  auto prior = reward::MotionPrior::Load(settings.reward.prior);
-  reward::SegmentLabeler direct(*prior, settings.reward.equations);
+  auto prior = reward_service::MotionPrior::Load(settings.reward.prior);
+  reward_service::SegmentLabeler direct(*prior, settings.reward.equations);
   const int n = std::min(kSeg, steps - kSeg);
-  reward::SegmentRequest req;
+  reward_service::SegmentRequest req;
   req.pose = std::span<const float>(e.poses).subspan(
       kSeg * msg::kRobotPoseDim, static_cast<size_t>(n + 1) * msg::kRobotPoseDim);
   req.task_reward = std::span<const float>(e.task_reward).subspan(kSeg, static_cast<size_t>(n));
   req.n_steps = n;
   req.params = labeler.params();
   req.seed = common::DeriveSeed(9, {0, 4, 1});
-  std::vector<reward::SegmentLabels> out;
+  std::vector<reward_service::SegmentLabels> out;
   direct.Label({&req, 1}, out);
   for (int t = 0; t < n; ++t) {
     ASSERT_FLOAT_EQ(reward[static_cast<size_t>(kSeg + t)], out[0].reward[static_cast<size_t>(t)])

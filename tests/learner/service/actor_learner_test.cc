@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "common/child_process.h"
-#include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
 #include "tests/learner/service/test_dir.h"
+#include "tests/transport/test_samples.h"
 
-namespace flam {
+namespace flam::learner {
 namespace {
 
 using namespace std::chrono_literals;
@@ -89,4 +89,4 @@ TEST(ActorLearnerTest, UpdatesRunAndTheActorsWeightsVersionRises) {
 }
 
 }  // namespace
-}  // namespace flam
+}  // namespace flam::learner

@@ -184,7 +184,7 @@ std::map<uint32_t, double> Simulate(ShareGate& gate, const std::vector<Sender>& 
   return admitted;
 }
 
-// Issue 14: one writer cannot take the step budget from the others. A flooder at 10x the rate of
+// Fairness: one writer cannot take the step budget from the others. A flooder at 10x the rate of
 // two actors gets about factor x their mean (at most that plus the slack and one episode), and the
 // two lose nothing.
 TEST(ShareGateTest, AFloodingActorGetsAtMostItsShareAndTheOthersLoseNothing) {

@@ -14,9 +14,9 @@
 #include "common/shutdown.h"
 #include "learner/service/ingest.h"
 #include "learner/service/update_schedule.h"
-#include "tests/idl/test_samples.h"
 #include "tests/learner/service/process_test_support.h"
 #include "tests/learner/service/test_dir.h"
+#include "tests/transport/test_samples.h"
 
 namespace flam::learner {
 namespace {
@@ -284,7 +284,7 @@ TEST_F(LearnerServiceTest, AShutdownCheckpointsWhatWasIngested) {
   EXPECT_EQ(resumed.Stats().replay_transitions, 80);
 }
 
-// Issue 14: one writer cannot take the others' share of the steps trained on. Four actors send an
+// Fairness: one writer cannot take the others' share of the steps trained on. Four actors send an
 // episode every 100 ms each; a fifth (an id the run admits) sends one every 5 ms, 20 times their
 // rate. The learner trains on every episode of the four, and on at most fair_share_factor (3)
 // times their mean steps of the fifth's, plus ShareGate's slack and one episode (and 20% for the

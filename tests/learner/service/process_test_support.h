@@ -21,9 +21,9 @@
 #include <tuple>
 #include <vector>
 
-#include "idl/transport/transport.h"
 #include "learner/tdmpc2/config.h"
 #include "learner/tdmpc2/policy.h"
+#include "transport/transport.h"
 
 namespace flam::testing {
 

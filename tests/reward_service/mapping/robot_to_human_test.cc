@@ -13,7 +13,7 @@
 #include "reward_service/motion/retarget.h"
 #include "tests/reward_service/test_util.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -43,10 +43,10 @@ TEST(RobotToHuman, TableFollowsTheRobotPoseLayout) {
   for (int i = 0; i < kNumRobotJoints; ++i) {
     EXPECT_EQ(kRobotJoints[i].name, msg::kRobotPoseJoints[i]);
     EXPECT_LT(kRobotJoints[i].parent, i);
-    EXPECT_NEAR(Norm(kRobotJoints[i].axis), 1.0, 1e-12);
+    EXPECT_NEAR(kRobotJoints[i].axis.norm(), 1.0, 1e-12);
   }
   // h1_pos.xml: the shoulder pitch axis is y tilted by 25 deg about x.
-  EXPECT_NEAR(kRobotJoints[11].axis.z, std::sin(25 * kPi / 180), 1e-5);
+  EXPECT_NEAR(kRobotJoints[11].axis.z(), std::sin(25 * kPi / 180), 1e-5);
 }
 
 TEST(RobotToHuman, TheH1KeyframeMapsToAnUprightHuman) {
@@ -59,26 +59,26 @@ TEST(RobotToHuman, TheH1KeyframeMapsToAnUprightHuman) {
   }
   const Mapped m = Map(q);
   const auto& p = m.state.position;
-  EXPECT_GT(p[kHead].z, p[kPelvis].z + 0.4);
+  EXPECT_GT(p[kHead].z(), p[kPelvis].z() + 0.4);
   for (int foot : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) {
-    EXPECT_LT(p[foot].z, p[kPelvis].z - 0.7);
-    EXPECT_GT(p[foot].z, -0.05);  // the human's feet are near the robot's floor
+    EXPECT_LT(p[foot].z(), p[kPelvis].z() - 0.7);
+    EXPECT_GT(p[foot].z(), -0.05);  // the human's feet are near the robot's floor
   }
-  EXPECT_GT(p[kLeftKnee].x, p[kLeftHip].x);  // knees bend forward
-  EXPECT_GT(p[kLeftHip].y, p[kRightHip].y);  // left is +y
+  EXPECT_GT(p[kLeftKnee].x(), p[kLeftHip].x());  // knees bend forward
+  EXPECT_GT(p[kLeftHip].y(), p[kRightHip].y());  // left is +y
   // Arms hang (upper arm down), forearms point forward, as the H1 zero pose.
-  EXPECT_LT(p[kLeftElbow].z, p[kLeftShoulder].z - 0.25);
-  EXPECT_GT(p[kLeftWrist].x, p[kLeftElbow].x + 0.2);
+  EXPECT_LT(p[kLeftElbow].z(), p[kLeftShoulder].z() - 0.25);
+  EXPECT_GT(p[kLeftWrist].x(), p[kLeftElbow].x() + 0.2);
 }
 
 TEST(RobotToHuman, AMirroredRobotPoseMapsToTheMirroredHumanPose) {
   auto q = ZeroPose(0.95);
   q[msg::kPoseBasePos + 1] = 0.3f;
   const Quat base = QuatFromMat(AxisAngle({0.2, 0.5, 1}, 0.7));
-  q[msg::kPoseBaseQuat] = static_cast<float>(base.w);
-  q[msg::kPoseBaseQuat + 1] = static_cast<float>(base.x);
-  q[msg::kPoseBaseQuat + 2] = static_cast<float>(base.y);
-  q[msg::kPoseBaseQuat + 3] = static_cast<float>(base.z);
+  q[msg::kPoseBaseQuat] = static_cast<float>(base.w());
+  q[msg::kPoseBaseQuat + 1] = static_cast<float>(base.x());
+  q[msg::kPoseBaseQuat + 2] = static_cast<float>(base.y());
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(base.z());
   const std::map<std::string, double> left = {
       {"hip_yaw", 0.2}, {"hip_roll", -0.1},      {"hip_pitch", -0.6},    {"knee", 1.0},
       {"ankle", -0.3},  {"shoulder_pitch", 0.5}, {"shoulder_roll", 0.4}, {"shoulder_yaw", -0.3},
@@ -108,9 +108,9 @@ TEST(RobotToHuman, AMirroredRobotPoseMapsToTheMirroredHumanPose) {
   const Mapped a = Map(q), b = Map(mirrored);
   for (int j = 0; j < kNumJoints; ++j) {
     const Vec3 pa = a.state.position[j], pb = b.state.position[kMirrorJoint[j]];
-    EXPECT_NEAR(pa.x, pb.x, 1e-5) << kJointNames[j];
-    EXPECT_NEAR(pa.y, -pb.y, 1e-5) << kJointNames[j];
-    EXPECT_NEAR(pa.z, pb.z, 1e-5) << kJointNames[j];
+    EXPECT_NEAR(pa.x(), pb.x(), 1e-5) << kJointNames[j];
+    EXPECT_NEAR(pa.y(), -pb.y(), 1e-5) << kJointNames[j];
+    EXPECT_NEAR(pa.z(), pb.z(), 1e-5) << kJointNames[j];
   }
 }
 
@@ -149,7 +149,7 @@ TEST(RobotToHuman, ARobotJointRotationAppearsInItsHumanJointAndNowhereElse) {
       const double change = RotationAngleBetween(m.pose.local[j], zero.pose.local[j]);
       if (j == target) {
         // The rotation, expressed in the aligned parent frame, is the hinge's rotation.
-        const Mat3 seen = aligned[kParents[j]] * m.pose.local[j] * aligned[j].Transposed();
+        const Mat3 seen = aligned[kParents[j]] * m.pose.local[j] * aligned[j].transpose();
         EXPECT_NEAR(RotationAngleBetween(seen, AxisAngle(kRobotJoints[i].axis, angle)), 0, 1e-6)
             << kRobotJoints[i].name;
       } else {
@@ -162,15 +162,15 @@ TEST(RobotToHuman, ARobotJointRotationAppearsInItsHumanJointAndNowhereElse) {
 TEST(RobotToHuman, ARobotLyingOnItsBackMapsToAHumanLyingOnItsBack) {
   auto q = ZeroPose(0.15);
   const Quat back = QuatFromMat(RotY(-kPi / 2));  // front (x) turned up, head towards -x
-  q[msg::kPoseBaseQuat] = static_cast<float>(back.w);
-  q[msg::kPoseBaseQuat + 2] = static_cast<float>(back.y);
+  q[msg::kPoseBaseQuat] = static_cast<float>(back.w());
+  q[msg::kPoseBaseQuat + 2] = static_cast<float>(back.y());
   const Mapped m = Map(q);
   const auto& p = m.state.position;
-  EXPECT_GT(m.state.global[kPelvis].Column(0).z, 0.99);  // facing up
-  EXPECT_NEAR(p[kHead].z, p[kPelvis].z, 0.02);           // head as low as the pelvis
-  EXPECT_LT(p[kHead].x, p[kPelvis].x - 0.4);
-  EXPECT_GT(p[kLeftAnkle].x, p[kPelvis].x + 0.7);
-  EXPECT_GT(m.state.global[kHead].Column(0).z, 0.99);  // the face looks up too
+  EXPECT_GT(m.state.global[kPelvis].col(0).z(), 0.99);  // facing up
+  EXPECT_NEAR(p[kHead].z(), p[kPelvis].z(), 0.02);      // head as low as the pelvis
+  EXPECT_LT(p[kHead].x(), p[kPelvis].x() - 0.4);
+  EXPECT_GT(p[kLeftAnkle].x(), p[kPelvis].x() + 0.7);
+  EXPECT_GT(m.state.global[kHead].col(0).z(), 0.99);  // the face looks up too
 }
 
 // A random pose inside the H1's joint ranges, upright or not.
@@ -182,10 +182,10 @@ std::vector<float> RandomRobotPose(std::mt19937_64& rng, bool tilt) {
     q[msg::kPoseFirstJoint + i] = static_cast<float>(j.lo + (j.hi - j.lo) * u(rng));
   }
   const Quat b = QuatFromMat(AxisAngle({u(rng) - 0.5, u(rng) - 0.5, 1}, tilt ? 2 * u(rng) : 0));
-  q[msg::kPoseBaseQuat] = static_cast<float>(b.w);
-  q[msg::kPoseBaseQuat + 1] = static_cast<float>(b.x);
-  q[msg::kPoseBaseQuat + 2] = static_cast<float>(b.y);
-  q[msg::kPoseBaseQuat + 3] = static_cast<float>(b.z);
+  q[msg::kPoseBaseQuat] = static_cast<float>(b.w());
+  q[msg::kPoseBaseQuat + 1] = static_cast<float>(b.x());
+  q[msg::kPoseBaseQuat + 2] = static_cast<float>(b.y());
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(b.z());
   return q;
 }
 
@@ -226,15 +226,15 @@ TEST(RobotToHuman, ProjectionCarriesABentSpineOnThePelvisAndKeepsTheLimbsInTheWo
   const Vec3 hips = (before.position[kLeftHip] + before.position[kRightHip]) * 0.5;
   const Vec3 thorax = Normalized(before.position[kNeck] - hips);
   // The pelvis and the torso both take the thorax direction as up, and differ by a yaw only.
-  EXPECT_NEAR(Dot(after.global[kPelvis].Column(2), thorax), 1, 1e-9);
-  EXPECT_NEAR(Dot(after.global[kSpine1].Column(2), thorax), 1, 1e-9);
-  EXPECT_NEAR(Dot(after.global[kHead].Column(2), thorax), 1, 1e-9);
+  EXPECT_NEAR(after.global[kPelvis].col(2).dot(thorax), 1, 1e-9);
+  EXPECT_NEAR(after.global[kSpine1].col(2).dot(thorax), 1, 1e-9);
+  EXPECT_NEAR(after.global[kHead].col(2).dot(thorax), 1, 1e-9);
   for (int j : {kLeftHip, kLeftKnee, kLeftAnkle, kRightHip, kLeftShoulder, kLeftElbow}) {
     EXPECT_NEAR(RotationAngleBetween(after.global[j], before.global[j]), 0, 1e-6) << kJointNames[j];
   }
   EXPECT_NEAR(RotationAngleBetween(after.global[kLeftWrist], after.global[kLeftElbow]), 0, 1e-6);
   EXPECT_NEAR(RotationAngleBetween(after.global[kLeftFoot], after.global[kLeftAnkle]), 0, 1e-6);
-  EXPECT_NEAR(Norm(after.position[kPelvis] - before.position[kPelvis]), 0, 1e-12);
+  EXPECT_NEAR((after.position[kPelvis] - before.position[kPelvis]).norm(), 0, 1e-12);
 }
 
 TEST(HumanToRobot, TheInverseMapReturnsTheRobotAnglesThatMadeThePose) {
@@ -288,17 +288,17 @@ TEST(RobotToHuman, OfficialQuirksMirrorTheSidesAndTurnTheRootAboutTheWrongAxes) 
   Set(q, "right_elbow", 0.4);
   // Robot yaw of +30 deg.
   const Quat yaw = QuatFromMat(RotZ(kPi / 6));
-  q[msg::kPoseBaseQuat] = static_cast<float>(yaw.w);
-  q[msg::kPoseBaseQuat + 3] = static_cast<float>(yaw.z);
+  q[msg::kPoseBaseQuat] = static_cast<float>(yaw.w());
+  q[msg::kPoseBaseQuat + 3] = static_cast<float>(yaw.z());
   Mapped m;
   quirky.Map(q, m.pose, m.state);
   // The robot's left knee bends the human's right knee; the right elbow moves the left one.
   EXPECT_GT(RotationAngleBetween(m.state.global[kRightHip], m.state.global[kRightKnee]), 0.99);
   EXPECT_LT(RotationAngleBetween(m.state.global[kLeftHip], m.state.global[kLeftKnee]), 1e-6);
   // A yaw becomes a roll: the human's up axis tilts 30 deg towards its right (-y).
-  const Vec3 up = m.state.global[kPelvis].Column(2);
-  EXPECT_NEAR(up.y, -0.5, 1e-6);
-  EXPECT_NEAR(up.z, std::sqrt(3.0) / 2, 1e-6);
+  const Vec3 up = m.state.global[kPelvis].col(2);
+  EXPECT_NEAR(up.y(), -0.5, 1e-6);
+  EXPECT_NEAR(up.z(), std::sqrt(3.0) / 2, 1e-6);
   // The inverse undoes the mirror: the angles come back on the robot's own sides.
   BodyAngles got;
   RobotAnglesFromHuman(m.state.global, got, nullptr, true);
@@ -315,10 +315,10 @@ Posture MeanPosture(const Skeleton& sk, const Clip& clip) {
   Posture p;
   const auto states = ComputeStates(sk, clip);
   for (const auto& s : states) {
-    p.torso_lean_deg += std::acos(std::clamp(s.global[kSpine1].Column(2).z, -1.0, 1.0));
+    p.torso_lean_deg += std::acos(std::clamp(s.global[kSpine1].col(2).z(), -1.0, 1.0));
     for (auto [sh, el] : {std::pair{kLeftShoulder, kLeftElbow}, {kRightShoulder, kRightElbow}}) {
       const Vec3 arm = Normalized(s.position[el] - s.position[sh]);
-      p.upper_arm_deg += std::acos(std::clamp(-arm.z, -1.0, 1.0)) / 2;
+      p.upper_arm_deg += std::acos(std::clamp(-arm.z(), -1.0, 1.0)) / 2;
     }
   }
   const double scale = 180 / kPi / static_cast<double>(states.size());
@@ -344,4 +344,4 @@ TEST(RobotToHuman, TheSameTrialProjectedFromTwoRigsHasTheSamePosture) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

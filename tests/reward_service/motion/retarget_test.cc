@@ -7,7 +7,7 @@
 #include "reward_service/motion/bvh.h"
 #include "tests/reward_service/test_util.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 struct Stats {
@@ -17,10 +17,10 @@ Stats Measure(const Skeleton& sk, const Clip& clip) {
   Stats s;
   const auto states = ComputeStates(sk, clip);
   for (const auto& st : states) {
-    s.pelvis_z += st.position[kPelvis].z;
-    s.head_above_pelvis += st.position[kHead].z - st.position[kPelvis].z;
-    s.toes_forward += Dot(Normalized(st.position[kLeftFoot] - st.position[kLeftAnkle]),
-                          st.global[kPelvis].Column(0));
+    s.pelvis_z += st.position[kPelvis].z();
+    s.head_above_pelvis += st.position[kHead].z() - st.position[kPelvis].z();
+    s.toes_forward +=
+        Normalized(st.position[kLeftFoot] - st.position[kLeftAnkle]).dot(st.global[kPelvis].col(0));
   }
   const double n = static_cast<double>(states.size());
   return {s.pelvis_z / n, s.head_above_pelvis / n, s.toes_forward / n};
@@ -67,8 +67,8 @@ TEST(Retarget, MirroringSwapsSidesAndReflectsTheBody) {
   const Clip m = Mirror(c);
   const auto s = ComputeStates(sk, c)[0], t = ComputeStates(sk, m)[0];
   for (int j = 0; j < kNumJoints; ++j) {
-    EXPECT_NEAR(s.position[j].y, -t.position[kMirrorJoint[j]].y, 1e-12);
-    EXPECT_NEAR(s.position[j].z, t.position[kMirrorJoint[j]].z, 1e-12);
+    EXPECT_NEAR(s.position[j].y(), -t.position[kMirrorJoint[j]].y(), 1e-12);
+    EXPECT_NEAR(s.position[j].z(), t.position[kMirrorJoint[j]].z(), 1e-12);
   }
 }
 
@@ -117,4 +117,4 @@ TEST(Retarget, TrialIdsAreTheSameInEveryFolder) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -8,7 +8,7 @@
 #include "reward_service/prior/motion_prior.h"
 #include "tests/reward_service/tiny_prior.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 std::filesystem::path Temp(const char* name) {
@@ -37,7 +37,7 @@ TEST(ModelFile, RoundTripsEverything) {
     EXPECT_EQ(r.tensors[i].name, m.tensors[i].name);
     EXPECT_EQ(r.tensors[i].data, m.tensors[i].data);
   }
-  EXPECT_NEAR(r.rest[kHead].z, m.rest[kHead].z, 1e-12);
+  EXPECT_NEAR(r.rest[kHead].z(), m.rest[kHead].z(), 1e-12);
 }
 
 TEST(ModelFile, TruncatedForeignAndCorruptFilesGiveClearErrors) {
@@ -61,13 +61,13 @@ TEST(ModelFile, TruncatedForeignAndCorruptFilesGiveClearErrors) {
 
 TEST(ModelFile, TheDefaultModelLoadsAndFitsTheBudget) {
   const auto path = common::FindDataFile(kDefaultPriorFile);
-  EXPECT_LE(std::filesystem::file_size(path), 20u << 20);  // issue 5: committed file <= 20 MB
+  EXPECT_LE(std::filesystem::file_size(path), 20u << 20);  // the committed file stays <= 20 MB
   auto prior = MotionPrior::Load({});
-  EXPECT_LE(prior->parameter_count(), 5'000'000);  // issue 5: <= 5M parameters
-  EXPECT_LE(prior->sample_steps(), 10);            // issue 5: default <= 10 DDIM steps
+  EXPECT_LE(prior->parameter_count(), 5'000'000);  // <= 5M parameters
+  EXPECT_LE(prior->sample_steps(), 10);            // default <= 10 DDIM steps
   EXPECT_EQ(prior->frames(), 145);                 // paper Table I: l_s
   EXPECT_FALSE(prior->version().empty());
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

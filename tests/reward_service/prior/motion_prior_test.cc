@@ -14,13 +14,13 @@
 #include "tests/reward_service/test_util.h"
 #include "tests/reward_service/tiny_prior.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 // A standing pose's features, repeated over the window.
 std::vector<float> StandingWindow(const MotionPrior& prior, int copies) {
   BodyPose pose;
-  pose.root = {0, 0, prior.skeleton().rest_positions()[kPelvis].z};
+  pose.root = {0, 0, prior.skeleton().rest_positions()[kPelvis].z()};
   ProjectToRobotJoints(prior.skeleton(), pose);
   BodyState s;
   prior.skeleton().ForwardKinematics(pose, s);
@@ -135,4 +135,4 @@ TEST(MotionPrior, SdeditStartsFromTheNoisedConditionAndStaysDeterministic) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

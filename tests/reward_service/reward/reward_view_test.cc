@@ -7,7 +7,7 @@
 
 #include "render/video_writer.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 // A T-pose-like figure: the joints stacked above the pelvis, spread in y.
@@ -32,9 +32,9 @@ bool Near(const uint8_t* p, std::array<int, 3> rgb) {
 std::pair<int, int> LeftPanelPixel(const Vec3& p, const RewardViewOptions& o) {
   const double az = o.azimuth_deg * 3.14159265358979 / 180;
   const double scale = 0.85 * o.panel_height / 2.0;
-  const double u = -std::sin(az) * p.x + std::cos(az) * p.y;
+  const double u = -std::sin(az) * p.x() + std::cos(az) * p.y();
   return {static_cast<int>(o.panel_width / 2.0 + u * scale),
-          static_cast<int>(28 + 0.93 * o.panel_height - p.z * scale)};
+          static_cast<int>(28 + 0.93 * o.panel_height - p.z() * scale)};
 }
 
 TEST(RewardViewTest, JointsAreColouredByWhatEquationFourFound) {
@@ -60,7 +60,7 @@ TEST(RewardViewTest, AScoredFileBecomesAVideoOfEveryFrameAndAStrip) {
     scored.episode.push_back(0);
     scored.step.push_back(static_cast<size_t>(f + 1));
     FrameView v = Figure();
-    v.mapped[kLeftWrist].z += 0.01 * f;  // something moves
+    v.mapped[kLeftWrist].z() += 0.01 * f;  // something moves
     scored.views.push_back(v);
   }
   const auto prefix =
@@ -77,4 +77,4 @@ TEST(RewardViewTest, AScoredFileBecomesAVideoOfEveryFrameAndAStrip) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -11,7 +11,7 @@
 #include "tests/reward_service/test_util.h"
 #include "tests/reward_service/tiny_prior.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 // --score labels a recorded episode exactly as the reward service labels the segments an actor
@@ -92,4 +92,4 @@ TEST(ScoreFile, AMocapClipIsScoredAtFiftyHertz) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

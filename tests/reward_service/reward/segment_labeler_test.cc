@@ -10,7 +10,7 @@
 
 #include "tests/reward_service/tiny_prior.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 // Kinematic H1 trajectories (rows of the robot pose layout at 50 Hz). The standing pose is
@@ -47,8 +47,8 @@ std::vector<float> Falling(int rows) {
     const double k = std::clamp((r - 20) / 60.0, 0.0, 1.0);
     auto q = Upright(1.01 - k * 0.86);
     const Quat tilt = QuatFromMat(RotY(-k * std::numbers::pi / 2));
-    q[msg::kPoseBaseQuat] = static_cast<float>(tilt.w);
-    q[msg::kPoseBaseQuat + 2] = static_cast<float>(tilt.y);
+    q[msg::kPoseBaseQuat] = static_cast<float>(tilt.w());
+    q[msg::kPoseBaseQuat + 2] = static_cast<float>(tilt.y());
     q[msg::kPoseBasePos] = static_cast<float>(-0.5 * k);
     out.insert(out.end(), q.begin(), q.end());
   }
@@ -167,8 +167,8 @@ TEST(SegmentLabeler, KeptViewsMarkExactlyTheJointsThatWereCounted) {
       similar_somewhere += marked > 0;
       dissimilar_somewhere += marked < compared;
       // The mapped pelvis is the origin of its frame's x, y and stands above the floor.
-      EXPECT_NEAR(with[0].views[t].mapped[kPelvis].x, 0, 1e-5);
-      EXPECT_GT(with[0].views[t].mapped[kPelvis].z, 0.05);
+      EXPECT_NEAR(with[0].views[t].mapped[kPelvis].x(), 0, 1e-5);
+      EXPECT_GT(with[0].views[t].mapped[kPelvis].z(), 0.05);
     }
     EXPECT_GT(similar_somewhere, 0) << distance;
     EXPECT_GT(dissimilar_somewhere, 0) << distance;
@@ -176,4 +176,4 @@ TEST(SegmentLabeler, KeptViewsMarkExactlyTheJointsThatWereCounted) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

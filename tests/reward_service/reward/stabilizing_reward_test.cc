@@ -7,7 +7,7 @@
 
 #include "reward_service/mapping/robot_to_human.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 JointPoses RestPoses() {
@@ -166,4 +166,4 @@ TEST(StabilizingReward, ConstantsComeFromConfig) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

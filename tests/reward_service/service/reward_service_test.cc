@@ -12,7 +12,7 @@
 #include "reward_service/reward/segment_labeler.h"
 #include "tests/reward_service/tiny_prior.h"
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 msg::TrajectorySegment Segment(uint32_t actor, const std::string& task, uint32_t n) {
@@ -168,4 +168,4 @@ def forward(self, x_t: Tensor, t: Tensor, cond: Tensor) -> Tensor:
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-namespace flam::reward {
+namespace flam::reward_service {
 namespace {
 
 TEST(Skeleton, HasTheSmplxBodyJointsInOrderWithTheirParents) {
@@ -27,14 +27,14 @@ TEST(Skeleton, ForwardKinematicsAtRestGivesTheRestPositions) {
   BodyState s;
   sk.ForwardKinematics(pose, s);
   for (int j = 0; j < kNumJoints; ++j) {
-    EXPECT_NEAR(Norm(s.position[j] - sk.rest_positions()[j]), 0, 1e-12) << kJointNames[j];
+    EXPECT_NEAR((s.position[j] - sk.rest_positions()[j]).norm(), 0, 1e-12) << kJointNames[j];
     EXPECT_NEAR(RotationAngleBetween(s.global[j], Mat3::Identity()), 0, 1e-12);
   }
   // docs/motion_prior.md §4 at H = 1.70: pelvis 0.9945 m, thigh 0.4165 m, upper arm 0.3162 m.
-  EXPECT_NEAR(s.position[kPelvis].z, 0.9945, 1e-4);
+  EXPECT_NEAR(s.position[kPelvis].z(), 0.9945, 1e-4);
   EXPECT_NEAR(sk.BoneLength(kLeftKnee), 0.4165, 1e-4);
   EXPECT_NEAR(sk.BoneLength(kLeftElbow), 0.3162, 1e-4);
-  EXPECT_GT(s.position[kLeftWrist].y, 0.7);  // T-pose: left arm along +y
+  EXPECT_GT(s.position[kLeftWrist].y(), 0.7);  // T-pose: left arm along +y
 }
 
 TEST(Skeleton, BoneLengthsScaleWithHeight) {
@@ -52,8 +52,8 @@ TEST(Skeleton, ForwardKinematicsRotatesChildrenAboutTheParentJoint) {
   BodyState s;
   sk.ForwardKinematics(pose, s);
   const Vec3 shank = s.position[kLeftAnkle] - s.position[kLeftKnee];
-  EXPECT_NEAR(shank.x, -sk.BoneLength(kLeftAnkle), 1e-9);  // shank now points backwards
-  EXPECT_NEAR(shank.z, 0, 1e-9);
+  EXPECT_NEAR(shank.x(), -sk.BoneLength(kLeftAnkle), 1e-9);  // shank now points backwards
+  EXPECT_NEAR(shank.z(), 0, 1e-9);
 }
 
 TEST(Skeleton, ReadsRestJointsFromAFileAndNamesProblems) {
@@ -65,7 +65,7 @@ TEST(Skeleton, ReadsRestJointsFromAFileAndNamesProblems) {
     const Skeleton w = Skeleton::Winter(1.70);
     for (int j = 0; j < kNumJoints; ++j) {
       const Vec3 p = w.rest_positions()[j];
-      out << kJointNames[j] << " " << p.y << " " << p.z << " " << p.x << "\n";
+      out << kJointNames[j] << " " << p.y() << " " << p.z() << " " << p.x() << "\n";
     }
   }
   const Skeleton s = Skeleton::FromRestJointsFile(good);
@@ -86,4 +86,4 @@ TEST(Skeleton, ReadsRestJointsFromAFileAndNamesProblems) {
 }
 
 }  // namespace
-}  // namespace flam::reward
+}  // namespace flam::reward_service

@@ -50,8 +50,8 @@ flam_library(flam_msgs
 )
 
 # flam_wire_types: the generated DDS type support of both vendors (Fast DDS PubSubTypes, Cyclone
-# topic descriptors). Only transport/ links it; a generated file's rule lives in this directory, so
-# the library that compiles it does too.
+# topic descriptors), linked by transport/ and its tests. A generated file's rule lives in this
+# directory, so the library that compiles it does too.
 flam_library(flam_wire_types
   SOURCES
     ${FLAM_IDL_FASTDDS_DIR}/flamPubSubTypes.h

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <utility>
 
 namespace flam::reward_service {
 namespace {
@@ -20,6 +21,28 @@ TEST(Rotation, MinimalRotationAndTwoVectorFrames) {
   EXPECT_NEAR(v.x(), 1, 1e-12);
   const Mat3 f = FrameFromTwoVectors({1, 0, 0}, {0, 1, 0}, {0, 1, 0}, {-1, 0, 0});
   EXPECT_NEAR(RotationAngleBetween(f, RotZ(std::numbers::pi / 2)), 0, 1e-12);
+}
+
+TEST(Rotation, MinimalRotationTakesAnyLengthsAndOppositeVectors) {
+  for (const auto& [from, to] :
+       {std::pair<Vec3, Vec3>{{0, 0, 2}, {3, 0, 0}}, std::pair<Vec3, Vec3>{{0, 0, 1}, {0, 0, -1}},
+        std::pair<Vec3, Vec3>{{1, 2, 3}, {-2, -4, -6}}}) {
+    const Mat3 m = MinimalRotation(from, to);
+    EXPECT_NEAR((m * from.normalized() - to.normalized()).norm(), 0, 1e-12);
+    EXPECT_NEAR((m.transpose() * m - Mat3::Identity()).norm(), 0, 1e-12);  // a rotation
+    EXPECT_NEAR(m.determinant(), 1, 1e-12);
+  }
+}
+
+TEST(Rotation, DefaultsAreZeroAndIdentitiesAreSpelledOut) {
+  // EIGEN_INITIALIZE_MATRICES_BY_ZERO (rotation.h): a default vector or matrix is zero, never
+  // the identity and never uninitialised.
+  const Vec3 v;
+  const Mat3 m;
+  EXPECT_EQ(v, Vec3::Zero());
+  EXPECT_EQ(m, Mat3::Zero());
+  for (const Mat3& r : Identities<4>()) EXPECT_EQ(r, Mat3::Identity());
+  EXPECT_EQ(Normalized(Vec3::Zero(), Vec3::UnitY()), Vec3::UnitY());
 }
 
 TEST(Rotation, SixDRepresentationRecoversTheRotation) {

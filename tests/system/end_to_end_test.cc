@@ -176,12 +176,15 @@ TEST(EndToEndTest, RunLearnsRejectsBadInputAndSurvivesAKilledActor) {
                         "status-spam", "--readers", "2", "--seconds", "30"},
                        90s);
   });
-  // expect 0: each snapshot collects for its whole 2 s, so that it holds the whole flood.
+  // expect 0: each snapshot collects for its whole 2 s, so that it holds the whole flood. The
+  // invented learner is written last: on a loaded host one snapshot can end before it arrives, so
+  // the wait asks for it too (a flam-top that drops it still fails, once the spam has ended).
   const auto spammed = run.WaitFor(
       0,
       [&](const Snapshot& s) {
         return s.json().value("unknown_alive", 0) > 0 &&
-               s.json().value("unknown_dropped", 0) > 1000 && FourAlive(s);
+               s.json().value("unknown_dropped", 0) > 1000 && FourAlive(s) &&
+               s.Process("learner", 9) != nullptr;
       },
       kWait, &last);
   spammer.join();

@@ -38,6 +38,12 @@ set_source_files_properties(
   ${FLAM_IDL_FASTDDS_DIR}/flam.cxx ${FLAM_IDL_FASTDDS_DIR}/flamPubSubTypes.cxx
   ${FLAM_IDL_CYCLONE_DIR}/flam.c
   PROPERTIES GENERATED TRUE COMPILE_OPTIONS "-w")
+# The message classes read sequence<float> without zero-filling them first (cdr_float_sequences.h):
+# the specialization must precede every use in the generated code, so it is force-included.
+set_property(SOURCE ${FLAM_IDL_FASTDDS_DIR}/flam.cxx APPEND PROPERTY
+  COMPILE_OPTIONS -include ${CMAKE_CURRENT_SOURCE_DIR}/cdr_float_sequences.h)
+set_property(SOURCE ${FLAM_IDL_FASTDDS_DIR}/flam.cxx APPEND PROPERTY
+  OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cdr_float_sequences.h)
 
 # flam_msgs: the message classes every component uses (idl/messages.h). Needs only Fast CDR, so a
 # component library can link it without pulling in a DDS stack.

@@ -57,19 +57,38 @@ std::optional<Rejection> CheckFinite(std::string_view field, float value) {
 
 // True when every |v| <= limit (and so finite). Compares the bit patterns of |v| as integers, which
 // order like the values for non-negative floats and put Inf and NaN above every finite value, so
-// that the loop vectorizes.
-bool AllWithin(std::span<const float> values, double limit) {
+// that the loop vectorizes: as signed integers (both are below 2^31, and SIMD compares those in one
+// instruction), into a block of independent accumulators (one would chain every vector operation
+// to the one before), in an AVX2 copy chosen at load time where the CPU has it. Validating a
+// 150 KB segment took 11.3 us with a finiteness pass and a bound pass per array, one unsigned
+// accumulator each; 1.9 us now (docs/transport.md §1).
+__attribute__((target_clones("avx2", "default"))) bool AllWithin(std::span<const float> values,
+                                                                 double limit) {
   float bound = static_cast<float>(std::min(limit, static_cast<double>(FLT_MAX)));
   if (static_cast<double>(bound) > limit) bound = std::nextafter(bound, 0.0f);
-  uint32_t bound_bits;
+  int32_t bound_bits;
   std::memcpy(&bound_bits, &bound, sizeof bound_bits);
-  uint32_t beyond = 0;
-  for (float v : values) {
-    uint32_t bits;
+  const auto beyond = [bound_bits](float v) {
+    int32_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    beyond |= static_cast<uint32_t>((bits & 0x7fffffffu) > bound_bits);
+    return static_cast<int32_t>((bits & 0x7fffffff) > bound_bits);
+  };
+  constexpr size_t kBlock = 64;
+  std::array<int32_t, kBlock> any_in_lane{};
+  size_t i = 0;
+  for (; i + kBlock <= values.size(); i += kBlock) {
+    for (size_t j = 0; j < kBlock; ++j) any_in_lane[j] |= beyond(values[i + j]);
   }
-  return beyond == 0;
+  int32_t any = 0;
+  for (; i < values.size(); ++i) any |= beyond(values[i]);
+  for (int32_t lane : any_in_lane) any |= lane;
+  return any == 0;
+}
+
+// Every value finite and |v| <= limit, in one pass: the usual case of CheckFinite followed by
+// CheckMagnitude, which then need not run.
+bool Within(std::span<const float> values, double limit) {
+  return limit >= 0 && AllWithin(values, limit);
 }
 
 // Runs after CheckFinite: every value is finite.
@@ -161,14 +180,19 @@ std::optional<Rejection> CheckTransitions(const S& s, const SampleLimits& limits
   if (auto r = CheckLength("action", s.action().size(), n * s.action_dim(), "n_steps x action_dim"))
     return r;
   if (auto r = CheckLength("task_reward", s.task_reward().size(), n, "n_steps")) return r;
-  if (auto r = CheckFinite("obs", Span(s.obs()))) return r;
-  if (auto r = CheckFinite("action", Span(s.action()))) return r;
-  if (auto r = CheckFinite("task_reward", Span(s.task_reward()))) return r;
-  if (auto r = CheckActions(Span(s.action()))) return r;
-  if (auto r = CheckMagnitude("obs", Span(s.obs()), limits.max_abs_obs, "max_abs_obs")) return r;
-  if (auto r = CheckMagnitude("task_reward", Span(s.task_reward()), limits.max_abs_reward,
-                              "max_abs_reward"))
-    return r;
+  // One pass per array in the usual case; a sample that fails it is checked field by field, so
+  // that the rejection names the first fault in this order.
+  if (!(Within(Span(s.obs()), limits.max_abs_obs) && Within(Span(s.action()), 1.0) &&
+        Within(Span(s.task_reward()), limits.max_abs_reward))) {
+    if (auto r = CheckFinite("obs", Span(s.obs()))) return r;
+    if (auto r = CheckFinite("action", Span(s.action()))) return r;
+    if (auto r = CheckFinite("task_reward", Span(s.task_reward()))) return r;
+    if (auto r = CheckActions(Span(s.action()))) return r;
+    if (auto r = CheckMagnitude("obs", Span(s.obs()), limits.max_abs_obs, "max_abs_obs")) return r;
+    if (auto r = CheckMagnitude("task_reward", Span(s.task_reward()), limits.max_abs_reward,
+                                "max_abs_reward"))
+      return r;
+  }
   return CheckEpisodeEnd(s.last_in_episode(), s.terminated(), s.truncated());
 }
 
@@ -215,6 +239,7 @@ std::optional<Rejection> Validate(const msg::TrajectorySegment& s, const SampleL
   if (auto r = CheckLength("pose", s.pose().size(), (uint64_t{s.n_steps()} + 1) * s.pose_dim(),
                            "(n_steps + 1) x pose_dim"))
     return r;
+  if (Within(Span(s.pose()), limits.max_abs_obs)) return std::nullopt;
   if (auto r = CheckFinite("pose", Span(s.pose()))) return r;
   return CheckMagnitude("pose", Span(s.pose()), limits.max_abs_obs, "max_abs_obs");
 }
@@ -226,8 +251,13 @@ std::optional<Rejection> Validate(const msg::LabelledSegment& s, const SampleLim
   if (auto r = CheckLength("stab_reward", s.stab_reward().size(), n, "n_steps")) return r;
   if (auto r = CheckLength("reward", s.reward().size(), n, "n_steps")) return r;
   if (auto r = CheckLength("similar_joints", s.similar_joints().size(), n, "n_steps")) return r;
-  if (auto r = CheckFinite("stab_reward", Span(s.stab_reward()))) return r;
-  if (auto r = CheckFinite("reward", Span(s.reward()))) return r;
+  // As in CheckTransitions: the field-by-field checks of the two arrays only when a pass fails.
+  const bool arrays_within = Within(Span(s.stab_reward()), limits.max_abs_reward) &&
+                             Within(Span(s.reward()), limits.max_abs_reward);
+  if (!arrays_within) {
+    if (auto r = CheckFinite("stab_reward", Span(s.stab_reward()))) return r;
+    if (auto r = CheckFinite("reward", Span(s.reward()))) return r;
+  }
   if (auto r = CheckFinite("lambda", s.lambda())) return r;
   if (auto r = CheckFinite("expected_return", s.expected_return())) return r;
   if (auto r = CheckFinite("max_episode_length", s.max_episode_length())) return r;
@@ -239,11 +269,14 @@ std::optional<Rejection> Validate(const msg::LabelledSegment& s, const SampleLim
   if (s.prior_version().size() == 0) {
     return Reject(RejectReason::kBadField, "prior_version is empty");
   }
-  if (auto r = CheckMagnitude("stab_reward", Span(s.stab_reward()), limits.max_abs_reward,
-                              "max_abs_reward"))
-    return r;
-  if (auto r = CheckMagnitude("reward", Span(s.reward()), limits.max_abs_reward, "max_abs_reward"))
-    return r;
+  if (!arrays_within) {
+    if (auto r = CheckMagnitude("stab_reward", Span(s.stab_reward()), limits.max_abs_reward,
+                                "max_abs_reward"))
+      return r;
+    if (auto r =
+            CheckMagnitude("reward", Span(s.reward()), limits.max_abs_reward, "max_abs_reward"))
+      return r;
+  }
   // R must be Eq. 7 of the sample's own fields (computed in double, stored as float: a few ulps).
   for (uint64_t t = 0; t < n; ++t) {
     const double expected = common::FlamReward(s.task_reward()[t], s.stab_reward()[t], s.lambda(),
@@ -272,9 +305,11 @@ std::optional<Rejection> Validate(const msg::PolicyWeights& s, const SampleLimit
   uint64_t numel = 0;
   for (uint32_t n : s.tensor_numel()) numel += n;
   if (auto r = CheckLength("data", s.data().size(), numel, "sum of tensor_numel")) return r;
-  if (auto r = CheckFinite("data", Span(s.data()))) return r;
-  if (auto r = CheckMagnitude("data", Span(s.data()), limits.max_abs_weight, "max_abs_weight"))
-    return r;
+  if (!Within(Span(s.data()), limits.max_abs_weight)) {
+    if (auto r = CheckFinite("data", Span(s.data()))) return r;
+    if (auto r = CheckMagnitude("data", Span(s.data()), limits.max_abs_weight, "max_abs_weight"))
+      return r;
+  }
   // A NUL would end the JSON early for the parser (what follows it is never read) and does not
   // survive re-serialization: not text.
   if (const size_t nul = s.model_spec().find('\0'); nul != std::string::npos) {

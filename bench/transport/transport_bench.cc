@@ -1,5 +1,7 @@
 #include "bench/transport/transport_bench.h"
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -25,6 +27,7 @@
 #include "transport/cyclone/config_xml.h"
 #include "transport/host_network.h"
 #include "transport/transport.h"
+#include "transport/validation.h"
 
 namespace flam::bench {
 namespace {
@@ -43,9 +46,10 @@ constexpr uint32_t kActionDim = 19;          // h1
 constexpr size_t kWeightFloats = 5'000'000;  // 20 MB
 constexpr auto kIdleEnd = 10s;               // a subscriber gives up after this long without data
 // Targets (docs/transport.md): per pair, the median of the interleaved runs.
-constexpr double kMinRateRatio = 0.9;  // samples/s over ddsperf's
-constexpr double kMaxCpuRatio = 1.5;   // CPU per sample over ddsperf's
-constexpr double kWeightsP50Ms = 300;  // 20 MB weights, write to take
+constexpr double kMinRateRatio = 0.9;    // samples/s over ddsperf's
+constexpr double kMaxCpuRatio = 1.5;     // CPU per sample over ddsperf's
+constexpr double kWeightsP50Ms = 300;    // 20 MB weights, write to take
+constexpr double kMaxDecodeRatio = 2.0;  // a reader's own CPU per segment over a copy of its bytes
 // segment_index of the publisher's last segment: the subscriber stops there (not counted).
 constexpr uint32_t kEndMarker = 0xFFFFFFFFu;
 
@@ -223,6 +227,74 @@ int SubscribeSegments(const TransportConfig& config) {
            {"cpu_us_per_sample",
             window_samples > 0 ? window_cpu * 1e6 / static_cast<double>(window_samples) : 0},
            {"bytes", bytes}}
+          .dump());
+  return 0;
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// What a reader's own code costs per full segment, without DDS: deserializing the CDR into the
+// message class (fresh samples, a reader history at a time, as a reader takes them) and validating
+// it, against copying the same bytes into fresh memory, the least a reader that hands out owned
+// samples must do. In a process with a participant, so that its memory settings are a reader's.
+int MeasureDecode(const TransportConfig& config) {
+  auto p = Participant::Create(config);
+  auto segment = FullSegment();
+  segment.header().format_version(msg::kFormatVersion);  // as Writer::Write stamps it
+  std::vector<char> cdr(SegmentWireBytes());
+  {
+    eprosima::fastcdr::FastBuffer buffer(cdr.data(), cdr.size());
+    eprosima::fastcdr::Cdr out(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                               eprosima::fastcdr::Cdr::DDS_CDR);
+    out.serialize_encapsulation();
+    segment.serialize(out);
+  }
+  const transport::SampleLimits limits;
+  const size_t batch = transport::kSegmentHistory;
+  std::vector<msg::TrajectorySegment> got;
+  std::vector<std::vector<char>> copies;
+  std::vector<double> deserialize_us;
+  std::vector<double> validate_us;
+  std::vector<double> copy_us;
+  if (auto r = transport::Validate(segment, limits)) {
+    throw std::runtime_error("the benchmark's own segment fails validation: " + r->detail);
+  }
+  uint64_t rejected = 0;
+  for (int round = 0; round < 60; ++round) {
+    got.clear();
+    const double t0 = ThreadCpuSeconds();
+    for (size_t i = 0; i < batch; ++i) {
+      eprosima::fastcdr::FastBuffer buffer(cdr.data(), cdr.size());
+      eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                                eprosima::fastcdr::Cdr::DDS_CDR);
+      in.read_encapsulation();
+      got.emplace_back().deserialize(in);
+    }
+    const double t1 = ThreadCpuSeconds();
+    for (const auto& s : got) rejected += transport::Validate(s, limits).has_value() ? 1 : 0;
+    const double t2 = ThreadCpuSeconds();
+    copies.clear();
+    for (size_t i = 0; i < batch; ++i) copies.emplace_back(cdr.begin(), cdr.end());
+    const double t3 = ThreadCpuSeconds();
+    if (round < 10) continue;  // warm-up: first touch of the heap
+    const double per = 1e6 / static_cast<double>(batch);
+    deserialize_us.push_back((t1 - t0) * per);
+    validate_us.push_back((t2 - t1) * per);
+    copy_us.push_back((t3 - t2) * per);
+  }
+  if (rejected > 0) throw std::runtime_error("the benchmark's own segment fails validation");
+  const double ours = Median(deserialize_us) + Median(validate_us);
+  Say(Json{{"segment_bytes", cdr.size()},
+           {"deserialize_us", Median(deserialize_us)},
+           {"validate_us", Median(validate_us)},
+           {"copy_us", Median(copy_us)},
+           {"ratio_to_copy", ours / Median(copy_us)},
+           {"target", fmt::format("deserialize + validate <= {} x the copy", kMaxDecodeRatio)},
+           {"meets_target", ours <= kMaxDecodeRatio * Median(copy_us)}}
           .dump());
   return 0;
 }
@@ -609,6 +681,12 @@ int Orchestrate(const Settings& settings) {
       out["weights"].push_back(r);
     }
   }
+  {
+    Child decode(SelfCommand("decode", "cyclone", settings, "bench-decode", ""));
+    auto [line, status] = decode.Finish();
+    if (status != 0) throw std::runtime_error(fmt::format("decode: exit {}", status));
+    out["reader_decode"] = Json::parse(line);
+  }
   std::fputs((out.dump(2) + "\n").c_str(), stdout);
   return 0;
 }
@@ -626,6 +704,7 @@ int RunTransportRole(const std::string& role, const TransportConfig& config, dou
   if (role == "sub-segments") return SubscribeSegments(config);
   if (role == "pub-weights") return PublishWeights(config, count);
   if (role == "sub-weights") return SubscribeWeights(config, count);
+  if (role == "decode") return MeasureDecode(config);
   throw std::runtime_error("unknown --role " + role);
 }
 

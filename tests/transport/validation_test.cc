@@ -125,6 +125,48 @@ TEST(ValidationTest, NonFiniteValuesAreRejectedAndNamed) {
   EXPECT_EQ(ReasonOf(returns), RejectReason::kNonFinite);
 }
 
+TEST(ValidationTest, ASampleWithSeveralFaultsIsRejectedForTheFirstInCheckingOrder) {
+  // Every array is checked for non-finite values before any is checked against its bound, and a
+  // labelled segment's scalars in between, whichever array holds the fault.
+  auto segment = MakeSegment(1, 0, 2, 3, 2);
+  segment.obs()[1] = 1e30f;
+  segment.action()[2] = kNaN;
+  EXPECT_EQ(DetailOf(segment), "action[2] is nan (must be finite)");
+  segment.action()[2] = 1.5f;
+  segment.task_reward()[0] = -kInf;
+  EXPECT_EQ(DetailOf(segment), "task_reward[0] is -inf (must be finite)");
+  segment.task_reward()[0] = 0.0f;
+  EXPECT_EQ(DetailOf(segment), "action[2] is 1.5 (allowed is [-1, 1])");
+  auto labelled = MakeLabelled(1, 0);
+  labelled.reward()[0] = 1e30f;
+  labelled.lambda(kNaN);
+  EXPECT_EQ(DetailOf(labelled), "lambda is nan (must be finite)");
+  // A value beyond every float bound is still non-finite, not out of range.
+  SampleLimits unbounded;
+  unbounded.max_abs_obs = 1e300;
+  auto pose = MakeSegment(1, 0, 2, 3, 2);
+  pose.pose()[3] = kInf;
+  ASSERT_TRUE(Validate(pose, unbounded).has_value());
+  EXPECT_EQ(Validate(pose, unbounded)->detail, "pose[3] is inf (must be finite)");
+}
+
+TEST(ValidationTest, AValueBeyondItsBoundIsFoundAtEveryPositionOfArraysOfEveryLength) {
+  // The bound check runs in blocks with a tail; every position of either must be checked.
+  for (size_t n : {1, 2, 63, 64, 65, 127, 128, 200}) {
+    for (size_t k = 0; k < n; ++k) {
+      auto huge = MakeWeights(1, n);
+      huge.data()[k] = -2e6f;
+      EXPECT_EQ(ReasonOf(huge), RejectReason::kOutOfRange) << "n " << n << ", k " << k;
+      auto nan = MakeWeights(1, n);
+      nan.data()[k] = kNaN;
+      EXPECT_EQ(ReasonOf(nan), RejectReason::kNonFinite) << "n " << n << ", k " << k;
+      auto edge = MakeWeights(1, n);
+      edge.data()[k] = 1e6f;  // at the bound: accepted
+      EXPECT_EQ(ReasonOf(edge), RejectReason::kCount) << "n " << n << ", k " << k;
+    }
+  }
+}
+
 TEST(ValidationTest, ActionsMustLieInTheClosedUnitInterval) {
   auto edge = MakeSegment(1, 0, 2, 3, 2);
   edge.action()[0] = -1.0f;

@@ -59,6 +59,10 @@ struct TransportConfig {
   // Reliable writers' heartbeat period: Fast DDS's 3 s default stalls repair (docs/transport.md
   // §9 has the measurements).
   int heartbeat_ms = 50;
+  // Fast DDS only: writers add a heartbeat to their data as their history fills, each answered at
+  // once. false leaves only the periodic heartbeat: less CPU per sample, but a writer with a full
+  // history then waits for it, so use it with a short heartbeat_ms (docs/transport.md §3).
+  bool heartbeat_piggyback = true;
   // Participant liveliness: peers drop this participant (and unblock writers waiting for its
   // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself
   // every announce_ms. The vendors' defaults (20 s / 3 s Fast DDS, 10 s / 8 s Cyclone) left the
@@ -96,6 +100,9 @@ struct TransportConfig {
             common::Range<int>{1 << 16, 1 << 28});
     v.Field("heartbeat_ms", heartbeat_ms, "reliable writer heartbeat period in ms",
             common::Range<int>{5, 3000});
+    v.Field("heartbeat_piggyback", heartbeat_piggyback,
+            "Fast DDS: writers add heartbeats to their data as their history fills (false: only "
+            "the periodic one; pair with a short heartbeat_ms)");
     v.Field("lease_ms", lease_ms,
             "participant lease: peers forget this process after this long without hearing from "
             "it (ms)",

@@ -3,7 +3,8 @@
 // plays the publisher and subscriber roles of each pair (--role, internal).
 //
 //   flam-bench-transport [--seconds 4] [--repeat 3] [--weights 5] [--pairs fastdds:cyclone ...]
-//                        [--shared-memory] [--security] [--no-ddsperf]
+//                        [--shared-memory] [--no-heartbeat-piggyback] [--heartbeat-ms 50]
+//                        [--security] [--no-ddsperf]
 #include <CLI/CLI.hpp>
 #include <regex>
 #include <string>
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-ddsperf", no_ddsperf, "skip the ddsperf baseline");
   app.add_flag("--shared-memory", settings.shared_memory,
                "Fast DDS processes exchange data through shared memory (transport.shared_memory)");
+  bool no_piggyback = false;
+  app.add_flag("--no-heartbeat-piggyback", no_piggyback,
+               "Fast DDS writers send only the periodic heartbeat (transport.heartbeat_piggyback "
+               "false; pair with a short --heartbeat-ms)");
   app.add_option("--role", role, "internal: pub-segments|sub-segments|pub-weights|sub-weights");
   app.add_option("--dds", dds, "internal: vendor of a child role")
       ->check(CLI::IsMember({"fastdds", "cyclone"}));
@@ -57,7 +62,7 @@ int main(int argc, char** argv) {
   app.add_flag("--security", security,
                "run every pair also with DDS-Security, signed and encrypted (transport.security), "
                "and report the ratios to the plain runs");
-  app.add_option("--set", sets, "internal: transport.security.* of a child role");
+  app.add_option("--set", sets, "internal: transport.* overrides of a child role");
   CLI11_PARSE(app, argc, argv);
   common::InitLogging("bench-transport", "warn");
   try {
@@ -73,6 +78,7 @@ int main(int argc, char** argv) {
       settings.pairs.emplace_back(p.substr(0, colon), p.substr(colon + 1));
     }
     settings.ddsperf = !no_ddsperf;
+    settings.heartbeat_piggyback = !no_piggyback;
     if (security) settings.security_modes = {"none", "sign", "encrypt"};
     return RunTransportBench(settings);
   } catch (const std::exception& e) {

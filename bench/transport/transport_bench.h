@@ -34,7 +34,8 @@ struct TransportBenchSettings {
   int weights = 10;
   int repeat = 3;
   int heartbeat_ms = transport::TransportConfig{}.heartbeat_ms;
-  bool shared_memory = false;  // transport.shared_memory of every Fast DDS process
+  bool shared_memory = false;       // transport.shared_memory of every Fast DDS process
+  bool heartbeat_piggyback = true;  // transport.heartbeat_piggyback of every Fast DDS process
   bool ddsperf = true;
   // DDS-Security protection of each run: "none" (plain), "sign", "encrypt" (docs/security.md);
   // the secure modes' PKI folders live under security_dir.

@@ -175,6 +175,7 @@ dds::DataWriterQos MakeDataWriterQos(const TopicSpec& spec, const TransportConfi
   ApplyTopic(qos, spec, spec.writer_history, spec.writer_depth);
   qos.reliable_writer_qos().times.heartbeatPeriod = MillisecondsDuration(config.heartbeat_ms);
   qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  qos.reliable_writer_qos().disable_heartbeat_piggyback = !config.heartbeat_piggyback;
   return qos;
 }
 

@@ -7,6 +7,8 @@
 
 #include <sstream>
 
+#include "transport/topics.h"
+
 namespace flam::transport::fastdds {
 namespace {
 
@@ -30,6 +32,18 @@ TEST(ParticipantQosTest, UsesOnlyUdpWithLargeBuffersAndNoSharedMemory) {
   EXPECT_EQ(udp.receiveBufferSize, 4u << 20);
   EXPECT_EQ(udp.maxMessageSize, 65500u);
   EXPECT_EQ(udp.maxInitialPeersRange, 64u);  // default 4 finds only four processes per host
+}
+
+TEST(ParticipantQosTest, WritersPiggybackHeartbeatsUnlessConfiguredNotTo) {
+  TransportConfig config;
+  const auto spec = DefaultTopic<msg::TrajectorySegment>();
+  EXPECT_FALSE(MakeDataWriterQos(spec, config).reliable_writer_qos().disable_heartbeat_piggyback);
+  config.heartbeat_piggyback = false;
+  config.heartbeat_ms = 5;
+  const auto qos = MakeDataWriterQos(spec, config);
+  EXPECT_TRUE(qos.reliable_writer_qos().disable_heartbeat_piggyback);
+  EXPECT_EQ(qos.reliable_writer_qos().times.heartbeatPeriod.seconds, 0);
+  EXPECT_EQ(qos.reliable_writer_qos().times.heartbeatPeriod.nanosec, 5'000'000u);
 }
 
 TEST(ParticipantQosTest, SharedMemoryIsAddedBesideUdpAndAnnouncesItsOwnLocators) {

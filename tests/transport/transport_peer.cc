@@ -313,7 +313,9 @@ int Main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", scenario, e.what());
-    Say(fmt::format("error {}", e.what()));
+    // Fast DDS logs its own errors to stdout from a thread of its own, so this line may land in
+    // the middle of one of them: it starts on a line of its own, so that the test still sees it.
+    Say(fmt::format("\nerror {}", e.what()));
     return 2;
   }
   return 0;

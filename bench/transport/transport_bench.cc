@@ -25,6 +25,7 @@
 #include "common/log.h"
 #include "common/statistics.h"
 #include "transport/cyclone/config_xml.h"
+#include "transport/cyclone/convert.h"
 #include "transport/host_network.h"
 #include "transport/transport.h"
 #include "transport/validation.h"
@@ -238,7 +239,8 @@ double ThreadCpuSeconds() {
 }
 
 // What a reader's own code costs per full segment, without DDS: deserializing the CDR into the
-// message class (fresh samples, a reader history at a time, as a reader takes them) and validating
+// message class (the Cyclone reader's FromCdr; Fast DDS's type support calls the same generated
+// code), fresh samples, a reader history at a time, as a reader takes them, and validating
 // it, against copying the same bytes into fresh memory, the least a reader that hands out owned
 // samples must do. In a process with a participant, so that its memory settings are a reader's.
 int MeasureDecode(const TransportConfig& config) {
@@ -268,11 +270,9 @@ int MeasureDecode(const TransportConfig& config) {
     got.clear();
     const double t0 = ThreadCpuSeconds();
     for (size_t i = 0; i < batch; ++i) {
-      eprosima::fastcdr::FastBuffer buffer(cdr.data(), cdr.size());
-      eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
-                                eprosima::fastcdr::Cdr::DDS_CDR);
-      in.read_encapsulation();
-      got.emplace_back().deserialize(in);
+      if (auto error = transport::cyclone::FromCdr(cdr, got.emplace_back())) {
+        throw std::runtime_error("the benchmark's own segment: " + *error);
+      }
     }
     const double t1 = ThreadCpuSeconds();
     for (const auto& s : got) rejected += transport::Validate(s, limits).has_value() ? 1 : 0;

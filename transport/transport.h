@@ -63,6 +63,10 @@ struct TransportConfig {
   // once. false leaves only the periodic heartbeat: less CPU per sample, but a writer with a full
   // history then waits for it, so use it with a short heartbeat_ms (docs/transport.md §3).
   bool heartbeat_piggyback = true;
+  // Fast DDS only: its lock-owner assertions ask the kernel for the thread id ~10 times per
+  // datagram received; true answers them from a per-thread cache (transport/fastdds/
+  // thread_id_cache.h). Process-wide, set by the first Fast DDS participant.
+  bool thread_id_cache = true;
   // Participant liveliness: peers drop this participant (and unblock writers waiting for its
   // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself
   // every announce_ms. The vendors' defaults (20 s / 3 s Fast DDS, 10 s / 8 s Cyclone) left the
@@ -103,6 +107,9 @@ struct TransportConfig {
     v.Field("heartbeat_piggyback", heartbeat_piggyback,
             "Fast DDS: writers add heartbeats to their data as their history fills (false: only "
             "the periodic one; pair with a short heartbeat_ms)");
+    v.Field("thread_id_cache", thread_id_cache,
+            "Fast DDS: answer its thread-id queries (~10 per datagram) from a per-thread cache "
+            "instead of the kernel");
     v.Field("lease_ms", lease_ms,
             "participant lease: peers forget this process after this long without hearing from "
             "it (ms)",

@@ -3,8 +3,8 @@
 // plays the publisher and subscriber roles of each pair (--role, internal).
 //
 //   flam-bench-transport [--seconds 4] [--repeat 3] [--weights 5] [--pairs fastdds:cyclone ...]
-//                        [--shared-memory] [--no-heartbeat-piggyback] [--heartbeat-ms 50]
-//                        [--security] [--no-ddsperf]
+//                        [--shared-memory] [--no-heartbeat-piggyback] [--no-thread-id-cache]
+//                        [--heartbeat-ms 50] [--security] [--no-ddsperf]
 #include <CLI/CLI.hpp>
 #include <regex>
 #include <string>
@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-heartbeat-piggyback", no_piggyback,
                "Fast DDS writers send only the periodic heartbeat (transport.heartbeat_piggyback "
                "false; pair with a short --heartbeat-ms)");
+  bool no_thread_id_cache = false;
+  app.add_flag("--no-thread-id-cache", no_thread_id_cache,
+               "Fast DDS asks the kernel for every thread id it checks (transport.thread_id_cache "
+               "false)");
   app.add_option("--role", role, "internal: pub-segments|sub-segments|pub-weights|sub-weights");
   app.add_option("--dds", dds, "internal: vendor of a child role")
       ->check(CLI::IsMember({"fastdds", "cyclone"}));
@@ -79,6 +83,7 @@ int main(int argc, char** argv) {
     }
     settings.ddsperf = !no_ddsperf;
     settings.heartbeat_piggyback = !no_piggyback;
+    settings.thread_id_cache = !no_thread_id_cache;
     if (security) settings.security_modes = {"none", "sign", "encrypt"};
     return RunTransportBench(settings);
   } catch (const std::exception& e) {

@@ -430,10 +430,11 @@ std::string SecurityFlags(const Settings& settings, const std::string& mode,
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
                         const std::string& run, const std::string& extra) {
   return fmt::format(
-      "{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {}",
+      "{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {}",
       std::filesystem::read_symlink("/proc/self/exe").string(), role, dds, settings.domain,
       settings.heartbeat_ms, run, settings.shared_memory ? "--shared-memory" : "",
-      settings.heartbeat_piggyback ? "" : "--set transport.heartbeat_piggyback=false", extra);
+      settings.heartbeat_piggyback ? "" : "--set transport.heartbeat_piggyback=false",
+      settings.thread_id_cache ? "" : "--set transport.thread_id_cache=false", extra);
 }
 
 Json RunPair(const std::string& kind, const std::string& writer, const std::string& reader,
@@ -581,6 +582,7 @@ int Orchestrate(const Settings& settings) {
   out["heartbeat_ms"] = settings.heartbeat_ms;
   out["shared_memory"] = settings.shared_memory;
   out["heartbeat_piggyback"] = settings.heartbeat_piggyback;
+  out["thread_id_cache"] = settings.thread_id_cache;
   out["security_modes"] = settings.security_modes;
 
   std::string xml;

@@ -36,6 +36,7 @@ struct TransportBenchSettings {
   int heartbeat_ms = transport::TransportConfig{}.heartbeat_ms;
   bool shared_memory = false;       // transport.shared_memory of every Fast DDS process
   bool heartbeat_piggyback = true;  // transport.heartbeat_piggyback of every Fast DDS process
+  bool thread_id_cache = true;      // transport.thread_id_cache of every Fast DDS process
   bool ddsperf = true;
   // DDS-Security protection of each run: "none" (plain), "sign", "encrypt" (docs/security.md);
   // the secure modes' PKI folders live under security_dir.

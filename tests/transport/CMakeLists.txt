@@ -18,6 +18,7 @@ flam_test(transport_unit_tests
     security_test.cc
     host_network_test.cc
     fastdds/participant_qos_test.cc
+    fastdds/thread_id_cache_test.cc
     cyclone/config_xml_test.cc
     cyclone/convert_test.cc
   DEPS flam_transport_test_support fastrtps CycloneDDS::ddsc

@@ -25,6 +25,7 @@
 #include "idl/fastdds/flamPubSubTypes.h"  // generated
 #include "transport/backend.h"
 #include "transport/fastdds/participant_qos.h"
+#include "transport/fastdds/thread_id_cache.h"
 
 namespace flam::transport::detail {
 namespace {
@@ -397,6 +398,9 @@ FastDdsReader<T>::~FastDdsReader() {
 }  // namespace
 
 std::unique_ptr<ParticipantImpl> CreateFastDdsParticipant(const TransportConfig& config) {
+  static std::once_flag thread_id_cache_once;  // process-wide: the first participant sets it
+  std::call_once(thread_id_cache_once,
+                 [&config] { fastdds::SetThreadIdCache(config.thread_id_cache); });
   return std::make_unique<FastDdsParticipant>(config);
 }
 

@@ -117,6 +117,10 @@
         <heartbeatPeriod>
           <nanosec>50000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>1000000</nanosec>
+        </nackSupressionDuration>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -200,6 +204,10 @@
         <heartbeatPeriod>
           <nanosec>50000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>1000000</nanosec>
+        </nackSupressionDuration>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -284,6 +292,10 @@
         <heartbeatPeriod>
           <nanosec>50000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>1000000</nanosec>
+        </nackSupressionDuration>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -368,6 +380,10 @@
         <heartbeatPeriod>
           <nanosec>50000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>1000000</nanosec>
+        </nackSupressionDuration>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>

@@ -145,6 +145,8 @@ TEST_F(FastDdsProfilesTest, EndpointProfilesHaveTheTopicsQos) {
     ExpectSameTopicQos(writer, code_writer);
     EXPECT_EQ(writer.reliable_writer_qos().times.heartbeatPeriod,
               code_writer.reliable_writer_qos().times.heartbeatPeriod);
+    EXPECT_EQ(writer.reliable_writer_qos().times.nackSupressionDuration,
+              code_writer.reliable_writer_qos().times.nackSupressionDuration);
     EXPECT_EQ(writer.publish_mode().kind, code_writer.publish_mode().kind);
     dds::DataReaderQos reader;
     ASSERT_EQ(subscriber->get_datareader_qos_from_profile(spec.name, reader),

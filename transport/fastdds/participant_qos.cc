@@ -176,6 +176,7 @@ dds::DataWriterQos MakeDataWriterQos(const TopicSpec& spec, const TransportConfi
   qos.reliable_writer_qos().times.heartbeatPeriod = MillisecondsDuration(config.heartbeat_ms);
   qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
   qos.reliable_writer_qos().disable_heartbeat_piggyback = !config.heartbeat_piggyback;
+  qos.reliable_writer_qos().times.nackSupressionDuration = MillisecondsDuration(kNackSuppressionMs);
   return qos;
 }
 

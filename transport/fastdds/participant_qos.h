@@ -20,6 +20,11 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 // UDP payload per datagram: fragments are then 65,324 B (docs/transport.md §9).
 inline constexpr uint32_t kMaxMessageSize = 65500;
 
+// How long a writer treats a sample it just sent as in flight, ignoring negative acknowledgments
+// of it. Fast DDS's default 0 wakes its event thread for every sample sent, which then takes the
+// writer's lock as the next write wants it: 12-13 us of a 65 us write (docs/transport.md §3).
+inline constexpr int kNackSuppressionMs = 1;
+
 // Builds the participant QoS. Throws TransportError for a config the host cannot honour (unknown
 // interface). UDPv4, plus Fast DDS's shared-memory transport when config.shared_memory is set (off
 // by default: kill -9 leaves /dev/shm segments behind, and processes that share /dev/shm talk

@@ -46,6 +46,17 @@ TEST(ParticipantQosTest, WritersPiggybackHeartbeatsUnlessConfiguredNotTo) {
   EXPECT_EQ(qos.reliable_writer_qos().times.heartbeatPeriod.nanosec, 5'000'000u);
 }
 
+// docs/transport.md §3: 1 ms of nack suppression instead of Fast DDS's 0, on every writer.
+TEST(ParticipantQosTest, WritersTreatASampleJustSentAsInFlightForAMillisecond) {
+  const TransportConfig config;
+  for (const auto& qos : {MakeDataWriterQos(DefaultTopic<msg::TrajectorySegment>(), config),
+                          MakeDataWriterQos(DefaultTopic<msg::PolicyWeights>(), config)}) {
+    const auto& nack = qos.reliable_writer_qos().times.nackSupressionDuration;
+    EXPECT_EQ(nack.seconds, 0);
+    EXPECT_EQ(nack.nanosec, 1'000'000u);
+  }
+}
+
 TEST(ParticipantQosTest, SharedMemoryIsAddedBesideUdpAndAnnouncesItsOwnLocators) {
   TransportConfig config;
   config.shared_memory = true;

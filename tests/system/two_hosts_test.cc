@@ -18,6 +18,7 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr auto kWait = 150s;
+constexpr auto kSeenFromB = 60s;
 constexpr int kSeedSteps = 300;  // TinyRunYaml's learner.seed_steps
 
 std::unique_ptr<NetnsPair> MakeNetnsOrSkip(const std::string& tag, std::string& why) {
@@ -58,9 +59,15 @@ void RunOnTwoHosts(const NetnsPair& ns, const std::string& tag, int domain,
       },
       kWait, &last);
   ASSERT_TRUE(trained.has_value()) << "seen from host A:\n" << last;
-  const Snapshot from_b = b.Top(4);
-  EXPECT_EQ(from_b.alive(), 4u) << "seen from host B:\n" << from_b.Dump();
-  EXPECT_GT(from_b.Metric("learner", 0, "updates"), kSeedSteps) << from_b.Dump();
+  // A monitor started in B discovers A's participants anew; on a loaded machine a busy learner's
+  // status can take longer than one flam-top window to arrive, so B is polled like A was.
+  const auto from_b = b.WaitFor(
+      4,
+      [](const Snapshot& s) {
+        return s.alive() == 4 && s.Metric("learner", 0, "updates") > kSeedSteps;
+      },
+      kSeenFromB, &last);
+  EXPECT_TRUE(from_b.has_value()) << "seen from host B:\n" << last;
 }
 
 TEST(TwoHostsTest, RunWorksAcrossAVethPairWithMulticastDiscovery) {

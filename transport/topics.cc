@@ -3,17 +3,19 @@
 namespace flam::transport {
 
 // Segments and labelled segments: reliable, TRANSIENT_LOCAL + KEEP_ALL, at most kSegmentHistory
-// samples per actor (instance) on the writer and on the reader. Verified on both vendors and both
-// cross-vendor directions (tests/transport/transport_test.cc):
+// samples per actor (instance) on the writer and kSegmentReaderHistory on the reader. Verified on
+// both vendors and both cross-vendor directions (tests/transport/transport_test.cc):
 //  - no reader matched: write() never blocks; the writer keeps the newest kSegmentHistory per actor
 //    and a reader that (re)joins receives exactly those (...RecoversTheNewestSegmentsPerActor);
 //  - a reader matched: nothing is dropped. A segment leaves the writer only once every matched
-//    reader acknowledged it, and a reader that holds kSegmentHistory untaken segments of an actor
-//    refuses more (they are repaired later), so a slow reader makes write() block for up to
+//    reader acknowledged it, and a reader that holds kSegmentReaderHistory untaken segments of an
+//    actor refuses more (a Fast DDS reader has them repaired later; a Cyclone reader's receive
+//    thread retries every 10 ms), so a slow reader makes write() block for up to
 //    max_blocking_time, after which Writer::Write returns false (...SlowReaderGetsBackPressure).
-//    Fast DDS blocks once 2 x kSegmentHistory are outstanding (reader + writer limits); a Cyclone
-//    writer bounds unacknowledged data in bytes instead (adaptive, up to kWhcHigh in
-//    cyclone/config_xml.h; it blocked after ~25-35 full-size segments beyond the reader's 64).
+//    Fast DDS blocks once kSegmentReaderHistory + kSegmentHistory are outstanding (reader + writer
+//    limits); a Cyclone writer bounds unacknowledged data in bytes instead (adaptive, up to
+//    kWhcHigh in cyclone/config_xml.h; it blocked after ~25-35 full-size segments beyond the
+//    reader's limit).
 //  - 1,000 full-size segments written as fast as possible all arrive, in order
 //    (...ThousandFullSizeSegmentsArriveCompleteAndInOrder).
 // Transient-local also closes the cross-vendor start-up window in which volatile samples written
@@ -32,7 +34,7 @@ TopicSpec SegmentsTopic() {
   spec.writer_history = History::kKeepAll;
   spec.writer_depth = kSegmentHistory;
   spec.reader_history = History::kKeepAll;
-  spec.reader_depth = kSegmentHistory;
+  spec.reader_depth = kSegmentReaderHistory;
   spec.max_blocking_time = std::chrono::milliseconds(1000);
   return spec;
 }

@@ -40,6 +40,12 @@ struct TopicSpec {
 // instead of dropping while a reader is matched (topics.cc has the measured behaviour). The history
 // bound is what a restarted reward service (or learner) recovers: 64 x 150 KB ~ 10 MB per actor.
 inline constexpr int kSegmentHistory = 64;
+// What a segments or labelled reader holds untaken per actor before it refuses more: twice the
+// writer's history. A Cyclone DDS 0.10 reader whose keep-all history is full stalls its receive
+// thread for 10 ms on each refused sample, and 64 segments are ~4 ms of a fast writer's output,
+// less than one scheduling slice of a taking thread on a loaded host (docs/transport.md §6).
+// A reader that falls behind holds up to 128 x 150 KB ~ 19 MB per actor.
+inline constexpr int kSegmentReaderHistory = 2 * kSegmentHistory;
 
 TopicSpec SegmentsTopic();
 TopicSpec LabelledTopic();

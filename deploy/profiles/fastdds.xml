@@ -77,7 +77,8 @@
     </participant>
 
     <!-- flam/segments and flam/labelled: reliable, transient-local, keep-all bounded to 64 samples
-         per actor (kSegmentHistory), 256 actors at most, 1 s max blocking. -->
+         per actor on the writer (kSegmentHistory) and 128 on the reader (kSegmentReaderHistory),
+         256 actors at most, 1 s max blocking. -->
     <data_writer profile_name="flam/segments">
       <topic>
         <historyQos>
@@ -128,13 +129,13 @@
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
-          <depth>64</depth>
+          <depth>128</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>16384</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>256</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
-          <allocated_samples>64</allocated_samples>
+          <max_samples_per_instance>128</max_samples_per_instance>
+          <allocated_samples>128</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -215,13 +216,13 @@
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
-          <depth>64</depth>
+          <depth>128</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>16384</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>256</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
-          <allocated_samples>64</allocated_samples>
+          <max_samples_per_instance>128</max_samples_per_instance>
+          <allocated_samples>128</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -15,6 +15,8 @@ TEST(TopicsTest, SegmentsKeepTheNewestHistoryPerActorAndNeverDropWhileMatched) {
   EXPECT_EQ(spec.writer_history, History::kKeepAll);
   EXPECT_EQ(spec.writer_depth, kSegmentHistory);
   EXPECT_EQ(spec.reader_history, History::kKeepAll);
+  EXPECT_EQ(spec.reader_depth, kSegmentReaderHistory);
+  EXPECT_GE(kSegmentReaderHistory, kSegmentHistory);  // a reader never refuses what a writer keeps
   EXPECT_GE(kSegmentHistory, 16);  // the first design's N >= 16, docs/transport.md §10
 }
 

@@ -3,7 +3,8 @@
 # from the learner's publication to each actor (JSON on stdout).
 flam_library(flam_bench_system
   SOURCES system_bench.cc
-  DEPS flam_sim flam_learner flam_transport flam_common nlohmann_json::nlohmann_json
+  DEPS flam_actor flam_learner_service flam_sim flam_learner flam_transport flam_common
+       nlohmann_json::nlohmann_json
 )
 flam_executable(flam-bench-system
   SOURCES bench_system_main.cc

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "actors/actor/actor.h"
 #include "actors/sim/registry.h"
 #include "common/child_process.h"
 #include "common/config.h"
@@ -20,6 +21,7 @@
 #include "common/seed.h"
 #include "common/statistics.h"
 #include "idl/robot_pose.h"
+#include "learner/service/learner_service.h"
 #include "learner/tdmpc2/agent.h"
 #include "learner/tdmpc2/policy.h"
 #include "learner/tdmpc2/runtime.h"
@@ -77,7 +79,10 @@ int RawWorker(uint32_t actor_id, double seconds) {
   const sim::EnvSpec& spec = env->spec();
   learner::TdMpc2Config cfg;
   for (const auto& [k, v] : TinyModel()) common::ApplyOverride(cfg, fmt::format("{}={}", k, v));
-  learner::Agent agent(cfg, {spec.obs_dim, spec.action_dim, spec.max_episode_steps}, kRunSeed);
+  // The system's learner's initial weights and actor `actor_id`'s episode seeds: with the learner's
+  // lr 0 (RunYaml) both act with the same policy from the same starts.
+  learner::Agent agent(cfg, {spec.obs_dim, spec.action_dim, spec.max_episode_steps},
+                       learner::AgentSeed(kRunSeed));
   learner::ActingPolicy policy(agent.ExportPolicy(), common::DeriveSeed(kRunSeed, {actor_id}));
   std::vector<float> obs(spec.obs_dim), action(spec.action_dim);
   std::array<float, msg::kRobotPoseDim> pose{};
@@ -85,7 +90,7 @@ int RawWorker(uint32_t actor_id, double seconds) {
   bool running = false;
   const auto step = [&] {
     if (!running) {
-      const auto o = env->Reset(common::DeriveSeed(kRunSeed, {actor_id, episode++}));
+      const auto o = env->Reset(actor::EpisodeSeed(kRunSeed, actor_id, 0, episode++, false));
       std::copy(o.begin(), o.end(), obs.begin());
       running = true;
     }
@@ -157,12 +162,16 @@ Json MeasureRaw(int n, const Settings& s) {
           {"env_steps_per_cpu_s", cpu > 0 ? steps_per_s / cpu : 0.0}};
 }
 
+// The system run's config. Its learner updates as usual but with learning rate 0, so its weights
+// stay the initial ones and the actors act as the raw workers do: a policy that learns changes the
+// physics an env step costs (a robot that falls or stands has other contacts), which the ratio
+// would count as the system's cost (docs/transport.md §6).
 std::string RunYaml() {
   std::string yaml = fmt::format(
       "run:\n  task: {}\n  seed: {}\n"
       "actor:\n  max_steps_per_s: 0\n  acting: prior\n  status_period_ms: 250\n"
       "reward:\n  status_period_ms: 250\n"
-      "learner:\n  steps: 0\n  seed_steps: {}\n  update_ratio: 0.02\n  max_update_lag: 0\n"
+      "learner:\n  steps: 0\n  seed_steps: {}\n  update_ratio: 0.02\n  max_update_lag: 0\n  lr: 0\n"
       "  publish_every: 5\n  status_period_ms: 250\n",
       kTask, kRunSeed, kSeedSteps);
   for (const auto& [k, v] : TinyModel()) yaml += fmt::format("  {}: {}\n", k, v);

@@ -31,7 +31,6 @@ namespace flam::learner {
 namespace names = msg::status;
 namespace {
 
-constexpr uint64_t kStreamAgent = 31;  // network init, policy noise, replay sampling
 // Segments per Take: small, so that a learner that owes max_update_lag updates stops taking soon.
 constexpr size_t kTakeBatch = 8;
 constexpr auto kTakeTimeout = std::chrono::milliseconds(200);
@@ -216,7 +215,7 @@ LearnerService::Impl::Impl(const LearnerProcessConfig& c, std::shared_ptr<transp
   const RuntimeInfo runtime = ConfigureRuntime(s.agent.threads, s.agent.blas_threads);
   agent =
       std::make_unique<Agent>(s.agent, EnvDims{dims.obs_dim, dims.action_dim, dims.episode_length},
-                              common::DeriveSeed(cfg.run.seed, {kStreamAgent}));
+                              AgentSeed(cfg.run.seed));
   buffer = std::make_unique<ReplayBuffer>(dims.obs_dim, dims.action_dim,
                                           std::max<int64_t>(s.buffer_size, s.agent.horizon + 1),
                                           s.agent.horizon);
@@ -782,6 +781,11 @@ LearnerStats LearnerService::Run() {
   spdlog::info("training episodes acted with learned weights: {}; with random actions: {}",
                m.policy_acted.Describe(), m.random_acted.Describe());
   return stats;
+}
+
+uint64_t AgentSeed(uint64_t run_seed) {
+  constexpr uint64_t kStreamAgent = 31;
+  return common::DeriveSeed(run_seed, {kStreamAgent});
 }
 
 int RunLearnerProcess(const LearnerProcessConfig& config, int metrics_port,

@@ -75,6 +75,10 @@ class LearnerService {
   std::unique_ptr<Impl> impl_;
 };
 
+// The seed of the learner's agent (network init, policy noise, replay sampling) in a run of seed
+// `run_seed`.
+uint64_t AgentSeed(uint64_t run_seed);
+
 // flam-learner's body after the config is loaded. Returns the exit code (0 after a clean stop).
 int RunLearnerProcess(const LearnerProcessConfig& config, int metrics_port,
                       const std::string& metrics_bind);

@@ -4,11 +4,12 @@
 //
 //   flam-bench-transport [--seconds 4] [--repeat 3] [--weights 5] [--pairs fastdds:cyclone ...]
 //                        [--shared-memory] [--no-heartbeat-piggyback] [--no-thread-id-cache]
-//                        [--heartbeat-ms 50] [--security] [--no-ddsperf]
+//                        [--heartbeat-ms 50] [--security] [--no-ddsperf] [--no-pin]
 #include <CLI/CLI.hpp>
 #include <regex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "bench/transport/transport_bench.h"
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
                "Fast DDS writers send only the periodic heartbeat (transport.heartbeat_piggyback "
                "false; pair with a short --heartbeat-ms)");
   bool no_thread_id_cache = false;
+  bool no_pin = false;
+  app.add_flag("--no-pin", no_pin,
+               "let the scheduler place the publisher and the subscriber (default: cores 0 and 1, "
+               "ddsperf's too)");
   app.add_flag("--no-thread-id-cache", no_thread_id_cache,
                "Fast DDS asks the kernel for every thread id it checks (transport.thread_id_cache "
                "false)");
@@ -84,6 +89,7 @@ int main(int argc, char** argv) {
     settings.ddsperf = !no_ddsperf;
     settings.heartbeat_piggyback = !no_piggyback;
     settings.thread_id_cache = !no_thread_id_cache;
+    settings.pin = !no_pin && std::thread::hardware_concurrency() >= 2;
     if (security) settings.security_modes = {"none", "sign", "encrypt"};
     return RunTransportBench(settings);
   } catch (const std::exception& e) {

@@ -427,10 +427,21 @@ std::string SecurityFlags(const Settings& settings, const std::string& mode,
   return flags;
 }
 
+// The subscriber's and the publisher's core when the benchmark pins them (Settings::pin).
+constexpr int kSubscriberCore = 1;
+constexpr int kPublisherCore = 0;
+
+// "taskset -c CORE " when `pin`, else nothing: what starts a process on that core alone (its
+// threads inherit it).
+std::string PinPrefix(bool pin, int core) {
+  return pin ? fmt::format("taskset -c {} ", core) : std::string();
+}
+
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
-                        const std::string& run, const std::string& extra) {
+                        const std::string& run, const std::string& extra, int core = -1) {
   return fmt::format(
-      "{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {}",
+      "{}{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {}",
+      PinPrefix(settings.pin && core >= 0, core),
       std::filesystem::read_symlink("/proc/self/exe").string(), role, dds, settings.domain,
       settings.heartbeat_ms, run, settings.shared_memory ? "--shared-memory" : "",
       settings.heartbeat_piggyback ? "" : "--set transport.heartbeat_piggyback=false",
@@ -450,9 +461,9 @@ Json RunPair(const std::string& kind, const std::string& writer, const std::stri
   const std::string pub_flags =
       SecurityFlags(settings, mode, run + "-pub", segments ? "actor" : "learner", writer, run);
   const double cpu_before = ReapedChildrenCpuSeconds();
-  Child sub(SelfCommand("sub-" + kind, reader, settings, run, extra + sub_flags));
+  Child sub(SelfCommand("sub-" + kind, reader, settings, run, extra + sub_flags, kSubscriberCore));
   if (sub.Line() != "ready") throw std::runtime_error("subscriber did not start");
-  Child pub(SelfCommand("pub-" + kind, writer, settings, run, extra + pub_flags));
+  Child pub(SelfCommand("pub-" + kind, writer, settings, run, extra + pub_flags, kPublisherCore));
   auto [pub_line, pub_status] = pub.Finish();
   auto [sub_line, sub_status] = sub.Finish();
   if (pub_status != 0 || sub_status != 0) {
@@ -497,22 +508,23 @@ std::optional<double> ProcessCpuSeconds(int pid) {
 // discovery and warm-up) to its last report of a full second of publishing (the reports after the
 // publisher stopped would count idle seconds), the samples per second and the CPU per sample of
 // both processes over that window, read from /proc at each report.
-Json RunDdsperf(const std::string& config_xml, int domain, size_t size, double seconds) {
+Json RunDdsperf(const std::string& config_xml, int domain, size_t size, double seconds, bool pin) {
   const auto xml_path =
       std::filesystem::temp_directory_path() / fmt::format("flam-bench-ddsperf-{}.xml", getpid());
   std::ofstream(xml_path) << config_xml;
   const std::string env = fmt::format("CYCLONEDDS_URI=file://{}", xml_path.string());
   const int duration = static_cast<int>(seconds + 1.5);
   // "echo $$; exec": the first line is the pid of the shell that becomes ddsperf.
-  const auto start = [&](const std::string& args) {
-    auto child = std::make_unique<Child>(
-        fmt::format("echo $$; exec env {} ddsperf -i {} -k all {} 2>&1", env, domain, args));
+  const auto start = [&](const std::string& args, int core) {
+    auto child =
+        std::make_unique<Child>(fmt::format("echo $$; exec {}env {} ddsperf -i {} -k all {} 2>&1",
+                                            PinPrefix(pin, core), env, domain, args));
     const auto pid_line = child->Line();
     if (!pid_line) throw std::runtime_error("ddsperf did not start");
     return std::pair(std::move(child), std::stoi(*pid_line));
   };
-  auto [sub, sub_pid] = start(fmt::format("-D {} sub", duration + 2));
-  auto [pub, pub_pid] = start(fmt::format("-D {} pub size {}", duration, size));
+  auto [sub, sub_pid] = start(fmt::format("-D {} sub", duration + 2), kSubscriberCore);
+  auto [pub, pub_pid] = start(fmt::format("-D {} pub size {}", duration, size), kPublisherCore);
   // "[pid] 2.001  size 150676 total 9254 lost 0 delta 3709 lost 0 rate 3.72 kS/s ..."
   const std::regex line_re(
       R"(\] ([0-9.]+)\s+size (\d+) total (\d+) lost (\d+) delta (\d+) lost (\d+) rate ([0-9.]+) kS/s)");
@@ -583,6 +595,7 @@ int Orchestrate(const Settings& settings) {
   out["shared_memory"] = settings.shared_memory;
   out["heartbeat_piggyback"] = settings.heartbeat_piggyback;
   out["thread_id_cache"] = settings.thread_id_cache;
+  out["pinned"] = settings.pin;
   out["security_modes"] = settings.security_modes;
 
   std::string xml;
@@ -603,7 +616,7 @@ int Orchestrate(const Settings& settings) {
       for (const auto& mode : settings.security_modes) {
         Json d;
         if (settings.ddsperf) {
-          d = RunDdsperf(xml, settings.domain, wire, settings.seconds);
+          d = RunDdsperf(xml, settings.domain, wire, settings.seconds, settings.pin);
           ddsperf_rates.push_back(d["samples_per_s"].get<double>());
           ddsperf_cpu.push_back(d["cpu_us_per_sample"].get<double>());
           out["ddsperf"]["runs"].push_back(d);

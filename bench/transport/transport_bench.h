@@ -38,6 +38,10 @@ struct TransportBenchSettings {
   bool heartbeat_piggyback = true;  // transport.heartbeat_piggyback of every Fast DDS process
   bool thread_id_cache = true;      // transport.thread_id_cache of every Fast DDS process
   bool ddsperf = true;
+  // Each pair's subscriber on core 1 and publisher on core 0 (taskset), ddsperf's likewise: two
+  // processes that the scheduler moves between two cores meet on one of them at times, which
+  // moved single runs by 2x (docs/transport.md §5). Needs >= 2 cores.
+  bool pin = true;
   // DDS-Security protection of each run: "none" (plain), "sign", "encrypt" (docs/security.md);
   // the secure modes' PKI folders live under security_dir.
   std::vector<std::string> security_modes = {"none"};

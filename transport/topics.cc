@@ -13,9 +13,9 @@ namespace flam::transport {
 //    thread retries every 10 ms), so a slow reader makes write() block for up to
 //    max_blocking_time, after which Writer::Write returns false (...SlowReaderGetsBackPressure).
 //    Fast DDS blocks once kSegmentReaderHistory + kSegmentHistory are outstanding (reader + writer
-//    limits); a Cyclone writer bounds unacknowledged data in bytes instead (adaptive, up to
-//    kWhcHigh in cyclone/config_xml.h; it blocked after ~25-35 full-size segments beyond the
-//    reader's limit).
+//    limits: blocked after 192); a Cyclone writer bounds unacknowledged data in bytes instead
+//    (adaptive, up to kWhcHigh in cyclone/config_xml.h; it blocked after 141-150 full-size
+//    segments, 13-22 beyond the reader's limit).
 //  - 1,000 full-size segments written as fast as possible all arrive, in order
 //    (...ThousandFullSizeSegmentsArriveCompleteAndInOrder).
 // Transient-local also closes the cross-vendor start-up window in which volatile samples written

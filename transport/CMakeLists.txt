@@ -13,6 +13,7 @@ flam_library(flam_transport
     fastdds/participant_qos.cc
     fastdds/fastdds_backend.cc
     fastdds/thread_id_cache.cc
+    fastdds/send_timeout_shortcut.cc
     cyclone/config_xml.cc
     cyclone/convert.cc
     cyclone/cyclone_backend.cc

@@ -67,6 +67,10 @@ struct TransportConfig {
   // datagram received; true answers them from a per-thread cache (transport/fastdds/
   // thread_id_cache.h). Process-wide, set by the first Fast DDS participant.
   bool thread_id_cache = true;
+  // Fast DDS only: it sets a send timeout before every datagram that the kernel always refuses;
+  // true refuses it without entering the kernel (transport/fastdds/send_timeout_shortcut.h).
+  // Process-wide, set by the first Fast DDS participant.
+  bool send_timeout_shortcut = true;
   // Participant liveliness: peers drop this participant (and unblock writers waiting for its
   // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself
   // every announce_ms. The vendors' defaults (20 s / 3 s Fast DDS, 10 s / 8 s Cyclone) left the
@@ -110,6 +114,9 @@ struct TransportConfig {
     v.Field("thread_id_cache", thread_id_cache,
             "Fast DDS: answer its thread-id queries (~10 per datagram) from a per-thread cache "
             "instead of the kernel");
+    v.Field("send_timeout_shortcut", send_timeout_shortcut,
+            "Fast DDS: refuse its out-of-range send timeout (one per datagram) without entering "
+            "the kernel, as the kernel would");
     v.Field("lease_ms", lease_ms,
             "participant lease: peers forget this process after this long without hearing from "
             "it (ms)",

@@ -4,6 +4,7 @@
 //
 //   flam-bench-transport [--seconds 4] [--repeat 3] [--weights 5] [--pairs fastdds:cyclone ...]
 //                        [--shared-memory] [--no-heartbeat-piggyback] [--no-thread-id-cache]
+//                        [--no-send-timeout-shortcut]
 //                        [--heartbeat-ms 50] [--security] [--no-ddsperf] [--no-pin]
 #include <CLI/CLI.hpp>
 #include <regex>
@@ -55,6 +56,10 @@ int main(int argc, char** argv) {
                "false; pair with a short --heartbeat-ms)");
   bool no_thread_id_cache = false;
   bool no_pin = false;
+  bool no_send_timeout_shortcut = false;
+  app.add_flag("--no-send-timeout-shortcut", no_send_timeout_shortcut,
+               "Fast DDS's refused send timeouts enter the kernel (transport.send_timeout_shortcut "
+               "false)");
   app.add_flag("--no-pin", no_pin,
                "let the scheduler place the publisher and the subscriber (default: cores 0 and 1, "
                "ddsperf's too)");
@@ -89,6 +94,7 @@ int main(int argc, char** argv) {
     settings.ddsperf = !no_ddsperf;
     settings.heartbeat_piggyback = !no_piggyback;
     settings.thread_id_cache = !no_thread_id_cache;
+    settings.send_timeout_shortcut = !no_send_timeout_shortcut;
     settings.pin = !no_pin && std::thread::hardware_concurrency() >= 2;
     if (security) settings.security_modes = {"none", "sign", "encrypt"};
     return RunTransportBench(settings);

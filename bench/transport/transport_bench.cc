@@ -440,12 +440,13 @@ std::string PinPrefix(bool pin, int core) {
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
                         const std::string& run, const std::string& extra, int core = -1) {
   return fmt::format(
-      "{}{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {}",
+      "{}{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {} {}",
       PinPrefix(settings.pin && core >= 0, core),
       std::filesystem::read_symlink("/proc/self/exe").string(), role, dds, settings.domain,
       settings.heartbeat_ms, run, settings.shared_memory ? "--shared-memory" : "",
       settings.heartbeat_piggyback ? "" : "--set transport.heartbeat_piggyback=false",
-      settings.thread_id_cache ? "" : "--set transport.thread_id_cache=false", extra);
+      settings.thread_id_cache ? "" : "--set transport.thread_id_cache=false",
+      settings.send_timeout_shortcut ? "" : "--set transport.send_timeout_shortcut=false", extra);
 }
 
 Json RunPair(const std::string& kind, const std::string& writer, const std::string& reader,
@@ -595,6 +596,7 @@ int Orchestrate(const Settings& settings) {
   out["shared_memory"] = settings.shared_memory;
   out["heartbeat_piggyback"] = settings.heartbeat_piggyback;
   out["thread_id_cache"] = settings.thread_id_cache;
+  out["send_timeout_shortcut"] = settings.send_timeout_shortcut;
   out["pinned"] = settings.pin;
   out["security_modes"] = settings.security_modes;
 

@@ -19,6 +19,7 @@ flam_test(transport_unit_tests
     host_network_test.cc
     fastdds/participant_qos_test.cc
     fastdds/thread_id_cache_test.cc
+    fastdds/send_timeout_shortcut_test.cc
     cyclone/config_xml_test.cc
     cyclone/convert_test.cc
   DEPS flam_transport_test_support fastrtps CycloneDDS::ddsc

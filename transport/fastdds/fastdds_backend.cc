@@ -25,6 +25,7 @@
 #include "idl/fastdds/flamPubSubTypes.h"  // generated
 #include "transport/backend.h"
 #include "transport/fastdds/participant_qos.h"
+#include "transport/fastdds/send_timeout_shortcut.h"
 #include "transport/fastdds/thread_id_cache.h"
 
 namespace flam::transport::detail {
@@ -398,9 +399,11 @@ FastDdsReader<T>::~FastDdsReader() {
 }  // namespace
 
 std::unique_ptr<ParticipantImpl> CreateFastDdsParticipant(const TransportConfig& config) {
-  static std::once_flag thread_id_cache_once;  // process-wide: the first participant sets it
-  std::call_once(thread_id_cache_once,
-                 [&config] { fastdds::SetThreadIdCache(config.thread_id_cache); });
+  static std::once_flag process_wide_once;  // process-wide: the first participant sets them
+  std::call_once(process_wide_once, [&config] {
+    fastdds::SetThreadIdCache(config.thread_id_cache);
+    fastdds::SetSendTimeoutShortcut(config.send_timeout_shortcut);
+  });
   return std::make_unique<FastDdsParticipant>(config);
 }
 

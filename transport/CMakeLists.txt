@@ -12,6 +12,7 @@ flam_library(flam_transport
     host_network.cc
     fastdds/participant_qos.cc
     fastdds/fastdds_backend.cc
+    fastdds/interposer.cc
     fastdds/thread_id_cache.cc
     fastdds/send_timeout_shortcut.cc
     cyclone/config_xml.cc

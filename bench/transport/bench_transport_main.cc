@@ -55,17 +55,17 @@ int main(int argc, char** argv) {
                "Fast DDS writers send only the periodic heartbeat (transport.heartbeat_piggyback "
                "false; pair with a short --heartbeat-ms)");
   bool no_thread_id_cache = false;
-  bool no_pin = false;
+  app.add_flag("--no-thread-id-cache", no_thread_id_cache,
+               "Fast DDS asks the kernel for every thread id it checks (transport.thread_id_cache "
+               "false)");
   bool no_send_timeout_shortcut = false;
   app.add_flag("--no-send-timeout-shortcut", no_send_timeout_shortcut,
                "Fast DDS's refused send timeouts enter the kernel (transport.send_timeout_shortcut "
                "false)");
+  bool no_pin = false;
   app.add_flag("--no-pin", no_pin,
                "let the scheduler place the publisher and the subscriber (default: cores 0 and 1, "
                "ddsperf's too)");
-  app.add_flag("--no-thread-id-cache", no_thread_id_cache,
-               "Fast DDS asks the kernel for every thread id it checks (transport.thread_id_cache "
-               "false)");
   app.add_option("--role", role, "internal: pub-segments|sub-segments|pub-weights|sub-weights");
   app.add_option("--dds", dds, "internal: vendor of a child role")
       ->check(CLI::IsMember({"fastdds", "cyclone"}));

@@ -1,16 +1,14 @@
 #include "transport/fastdds/send_timeout_shortcut.h"
 
-#include <dlfcn.h>
 #include <sys/socket.h>
 #include <sys/time.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 
 #include "common/log.h"
+#include "transport/fastdds/interposer.h"
 
 namespace {
 
@@ -23,12 +21,7 @@ std::atomic<bool> shortcut_enabled{false};
 SetsockoptFn RealSetsockopt() {
   SetsockoptFn fn = real_setsockopt.load(std::memory_order_acquire);
   if (fn != nullptr) return fn;
-  fn = reinterpret_cast<SetsockoptFn>(dlsym(RTLD_NEXT, "setsockopt"));
-  if (fn == nullptr) {
-    constexpr char kMessage[] = "flam transport: the C library's setsockopt() was not found\n";
-    [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
-    std::abort();
-  }
+  fn = reinterpret_cast<SetsockoptFn>(flam::transport::fastdds::NextDefinition("setsockopt"));
   real_setsockopt.store(fn, std::memory_order_release);
   return fn;
 }
@@ -70,7 +63,7 @@ void SetSendTimeoutShortcut(bool enabled) {
 }
 
 bool SendTimeoutShortcutInterposed() {
-  return dlsym(RTLD_DEFAULT, "setsockopt") == reinterpret_cast<void*>(&setsockopt);
+  return BindsTo("setsockopt", reinterpret_cast<const void*>(&setsockopt));
 }
 
 }  // namespace flam::transport::fastdds

@@ -1,16 +1,15 @@
 #include "transport/fastdds/thread_id_cache.h"
 
-#include <dlfcn.h>
 #include <pthread.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cstdarg>
-#include <cstdlib>
 #include <mutex>
 
 #include "common/log.h"
+#include "transport/fastdds/interposer.h"
 
 namespace {
 
@@ -27,12 +26,7 @@ constinit thread_local long cached_tid = 0;
 SyscallFn RealSyscall() {
   SyscallFn fn = real_syscall.load(std::memory_order_acquire);
   if (fn != nullptr) return fn;
-  fn = reinterpret_cast<SyscallFn>(dlsym(RTLD_NEXT, "syscall"));
-  if (fn == nullptr) {
-    constexpr char kMessage[] = "flam transport: the C library's syscall() was not found\n";
-    [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
-    std::abort();
-  }
+  fn = reinterpret_cast<SyscallFn>(flam::transport::fastdds::NextDefinition("syscall"));
   real_syscall.store(fn, std::memory_order_release);
   return fn;
 }
@@ -82,7 +76,7 @@ void SetThreadIdCache(bool enabled) {
 }
 
 bool ThreadIdCacheInterposed() {
-  return dlsym(RTLD_DEFAULT, "syscall") == reinterpret_cast<void*>(&syscall);
+  return BindsTo("syscall", reinterpret_cast<const void*>(&syscall));
 }
 
 }  // namespace flam::transport::fastdds

@@ -15,6 +15,7 @@ flam_library(flam_transport
     fastdds/interposer.cc
     fastdds/thread_id_cache.cc
     fastdds/send_timeout_shortcut.cc
+    fastdds/flow_controller_backoff.cc
     cyclone/config_xml.cc
     cyclone/convert.cc
     cyclone/cyclone_backend.cc

@@ -71,6 +71,11 @@ struct TransportConfig {
   // true refuses it without entering the kernel (transport/fastdds/send_timeout_shortcut.h).
   // Process-wide, set by the first Fast DDS participant.
   bool send_timeout_shortcut = true;
+  // Fast DDS only: its flow-controller thread retries a writer's taken lock at once, a busy loop
+  // beside a writing thread; true makes it sleep between tries and run SCHED_BATCH
+  // (transport/fastdds/flow_controller_backoff.h). Process-wide, set by the first Fast DDS
+  // participant.
+  bool flow_controller_backoff = true;
   // Participant liveliness: peers drop this participant (and unblock writers waiting for its
   // readers' acknowledgments) when they hear nothing from it for lease_ms; it announces itself
   // every announce_ms. The vendors' defaults (20 s / 3 s Fast DDS, 10 s / 8 s Cyclone) left the
@@ -117,6 +122,9 @@ struct TransportConfig {
     v.Field("send_timeout_shortcut", send_timeout_shortcut,
             "Fast DDS: refuse its out-of-range send timeout (one per datagram) without entering "
             "the kernel, as the kernel would");
+    v.Field("flow_controller_backoff", flow_controller_backoff,
+            "Fast DDS: its flow-controller thread (repairs) sleeps between tries of a taken "
+            "writer lock instead of spinning, and runs SCHED_BATCH");
     v.Field("lease_ms", lease_ms,
             "participant lease: peers forget this process after this long without hearing from "
             "it (ms)",

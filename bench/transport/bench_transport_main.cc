@@ -4,7 +4,7 @@
 //
 //   flam-bench-transport [--seconds 4] [--repeat 3] [--weights 5] [--pairs fastdds:cyclone ...]
 //                        [--shared-memory] [--no-heartbeat-piggyback] [--no-thread-id-cache]
-//                        [--no-send-timeout-shortcut]
+//                        [--no-send-timeout-shortcut] [--no-flow-controller-backoff]
 //                        [--heartbeat-ms 50] [--security] [--no-ddsperf] [--no-pin]
 #include <CLI/CLI.hpp>
 #include <regex>
@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-send-timeout-shortcut", no_send_timeout_shortcut,
                "Fast DDS's refused send timeouts enter the kernel (transport.send_timeout_shortcut "
                "false)");
+  bool no_flow_controller_backoff = false;
+  app.add_flag("--no-flow-controller-backoff", no_flow_controller_backoff,
+               "Fast DDS's flow-controller threads retry a taken writer lock at once "
+               "(transport.flow_controller_backoff false)");
   bool no_pin = false;
   app.add_flag("--no-pin", no_pin,
                "let the scheduler place the publisher and the subscriber (default: cores 0 and 1, "
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     settings.heartbeat_piggyback = !no_piggyback;
     settings.thread_id_cache = !no_thread_id_cache;
     settings.send_timeout_shortcut = !no_send_timeout_shortcut;
+    settings.flow_controller_backoff = !no_flow_controller_backoff;
     settings.pin = !no_pin && std::thread::hardware_concurrency() >= 2;
     if (security) settings.security_modes = {"none", "sign", "encrypt"};
     return RunTransportBench(settings);

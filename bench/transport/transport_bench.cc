@@ -26,6 +26,7 @@
 #include "common/statistics.h"
 #include "transport/cyclone/config_xml.h"
 #include "transport/cyclone/convert.h"
+#include "transport/fastdds/flow_controller_backoff.h"
 #include "transport/host_network.h"
 #include "transport/transport.h"
 #include "transport/validation.h"
@@ -149,6 +150,7 @@ int PublishSegments(const TransportConfig& config, double seconds) {
   writer.WaitForAcknowledgments(60s);
   Say(Json{{"written", written},
            {"back_pressure_retries", retries},
+           {"flow_controller_backoffs", transport::fastdds::FlowControllerBackoffs()},
            {"cpu_s", SelfCpuSeconds()},
            {"write_loop_cpu_s", loop_cpu},
            {"cpu_us_per_sample", written > 0 ? loop_cpu * 1e6 / static_cast<double>(written) : 0}}
@@ -440,13 +442,15 @@ std::string PinPrefix(bool pin, int core) {
 std::string SelfCommand(const std::string& role, const std::string& dds, const Settings& settings,
                         const std::string& run, const std::string& extra, int core = -1) {
   return fmt::format(
-      "{}{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {} {}",
+      "{}{} --role {} --dds {} --domain {} --heartbeat-ms {} --run {} {} {} {} {} {} {}",
       PinPrefix(settings.pin && core >= 0, core),
       std::filesystem::read_symlink("/proc/self/exe").string(), role, dds, settings.domain,
       settings.heartbeat_ms, run, settings.shared_memory ? "--shared-memory" : "",
       settings.heartbeat_piggyback ? "" : "--set transport.heartbeat_piggyback=false",
       settings.thread_id_cache ? "" : "--set transport.thread_id_cache=false",
-      settings.send_timeout_shortcut ? "" : "--set transport.send_timeout_shortcut=false", extra);
+      settings.send_timeout_shortcut ? "" : "--set transport.send_timeout_shortcut=false",
+      settings.flow_controller_backoff ? "" : "--set transport.flow_controller_backoff=false",
+      extra);
 }
 
 Json RunPair(const std::string& kind, const std::string& writer, const std::string& reader,
@@ -597,6 +601,7 @@ int Orchestrate(const Settings& settings) {
   out["heartbeat_piggyback"] = settings.heartbeat_piggyback;
   out["thread_id_cache"] = settings.thread_id_cache;
   out["send_timeout_shortcut"] = settings.send_timeout_shortcut;
+  out["flow_controller_backoff"] = settings.flow_controller_backoff;
   out["pinned"] = settings.pin;
   out["security_modes"] = settings.security_modes;
 

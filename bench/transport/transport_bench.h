@@ -38,6 +38,8 @@ struct TransportBenchSettings {
   bool heartbeat_piggyback = true;    // transport.heartbeat_piggyback of every Fast DDS process
   bool thread_id_cache = true;        // transport.thread_id_cache of every Fast DDS process
   bool send_timeout_shortcut = true;  // transport.send_timeout_shortcut of every Fast DDS process
+  bool flow_controller_backoff =
+      true;  // transport.flow_controller_backoff of every Fast DDS process
   bool ddsperf = true;
   // Each pair's subscriber on core 1 and publisher on core 0 (taskset), ddsperf's likewise: two
   // processes that the scheduler moves between two cores meet on one of them at times, which

@@ -20,6 +20,7 @@ flam_test(transport_unit_tests
     fastdds/participant_qos_test.cc
     fastdds/thread_id_cache_test.cc
     fastdds/send_timeout_shortcut_test.cc
+    fastdds/flow_controller_backoff_test.cc
     cyclone/config_xml_test.cc
     cyclone/convert_test.cc
   DEPS flam_transport_test_support fastrtps CycloneDDS::ddsc

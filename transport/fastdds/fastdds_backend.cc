@@ -24,6 +24,7 @@
 #include "common/shutdown.h"
 #include "idl/fastdds/flamPubSubTypes.h"  // generated
 #include "transport/backend.h"
+#include "transport/fastdds/flow_controller_backoff.h"
 #include "transport/fastdds/participant_qos.h"
 #include "transport/fastdds/send_timeout_shortcut.h"
 #include "transport/fastdds/thread_id_cache.h"
@@ -403,6 +404,7 @@ std::unique_ptr<ParticipantImpl> CreateFastDdsParticipant(const TransportConfig&
   std::call_once(process_wide_once, [&config] {
     fastdds::SetThreadIdCache(config.thread_id_cache);
     fastdds::SetSendTimeoutShortcut(config.send_timeout_shortcut);
+    fastdds::SetFlowControllerBackoff(config.flow_controller_backoff);
   });
   return std::make_unique<FastDdsParticipant>(config);
 }

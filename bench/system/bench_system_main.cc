@@ -3,6 +3,7 @@
 // (bench/system/system_bench.h). Prints one JSON document.
 //
 //   flam-bench-system [--actors 1 2 4] [--seconds 15] [--raw-seconds 10] [--work-dir DIR]
+//                     [--set section.key=value ...]
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
                  "seconds a system run may take to have every actor act with learned weights")
       ->check(CLI::Range(10.0, 3600.0));
   app.add_option("--work-dir", s.work_dir, "run folders and logs (default: a temporary directory)");
+  app.add_option("--set", s.sets,
+                 "override a config key of every process of the system runs: --set "
+                 "section.key=value (repeatable), e.g. transport.flow_controller_backoff=false");
   app.add_flag("--raw-worker", raw_worker, "(internal) one raw actor without DDS");
   app.add_option("--actor-id", actor_id, "(internal) the raw worker's actor id");
   CLI11_PARSE(app, argc, argv);

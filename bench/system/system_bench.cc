@@ -202,8 +202,9 @@ Json MeasureSystem(int n, const Settings& s) {
   fs::create_directories(dir);
   const fs::path config = dir / "run.yaml";
   std::ofstream(config) << RunYaml();
-  const std::vector<std::string> common = {"--config", config.string(), "--run",
-                                           run,        "--domain",      std::to_string(s.domain)};
+  std::vector<std::string> common = {"--config", config.string(), "--run",
+                                     run,        "--domain",      std::to_string(s.domain)};
+  for (const auto& set : s.sets) common.insert(common.end(), {"--set", set});
   auto with = [&](const std::string& exe, std::vector<std::string> extra) {
     std::vector<std::string> argv = {(BinDir() / exe).string()};
     argv.insert(argv.end(), common.begin(), common.end());
@@ -371,6 +372,7 @@ nlohmann::json MeasureScaling(const SystemBenchSettings& s) {
               {"cores", std::thread::hardware_concurrency()},
               {"seconds", s.seconds},
               {"raw_seconds", s.raw_seconds},
+              {"sets", s.sets},
               {"targets", {{"ratio", kRatioTarget}, {"weights_latency_ms", 1000}}},
               {"runs", runs}};
   return out;

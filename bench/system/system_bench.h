@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace flam::bench {
@@ -40,6 +41,9 @@ struct SystemBenchSettings {
   int domain = 130;
   double warmup_timeout_s = 180;   // until every actor acts with learned weights
   std::filesystem::path work_dir;  // run folders and logs
+  // Config overrides (section.key=value) given to every process of the system runs, e.g.
+  // transport.flow_controller_backoff=false to measure without it.
+  std::vector<std::string> sets;
 };
 
 // One raw worker (the --raw-worker child): steps the task for `seconds` and prints one JSON line.

@@ -19,8 +19,6 @@ using StartRoutine = void* (*)(void*);
 using PthreadCreateFn = int (*)(pthread_t*, const pthread_attr_t*, StartRoutine, void*);
 using TrylockFn = int (*)(pthread_mutex_t*);
 
-std::atomic<PthreadCreateFn> real_pthread_create{nullptr};
-std::atomic<TrylockFn> real_trylock{nullptr};
 std::atomic<bool> backoff_enabled{false};
 std::atomic<std::uint64_t> threads_recognised{0};
 std::atomic<std::uint64_t> backoffs{0};
@@ -29,6 +27,11 @@ std::atomic<std::uint64_t> backoffs{0};
 // constructor, so reading it takes no lock).
 thread_local bool is_flow_controller = false;
 thread_local std::uint64_t thread_backoffs = 0;
+
+#if FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
+
+std::atomic<PthreadCreateFn> real_pthread_create{nullptr};
+std::atomic<TrylockFn> real_trylock{nullptr};
 
 template <typename Fn>
 Fn Real(std::atomic<Fn>& cache, const char* name) {
@@ -72,7 +75,11 @@ void* StartFlowController(void* start) {
   return s.routine(s.arg);
 }
 
+#endif  // FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
+
 }  // namespace
+
+#if FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
 
 // The process's pthread_create() and pthread_mutex_trylock(): the C++ and Fast DDS libraries bind
 // to these definitions rather than the C library's (an executable's symbols come first).
@@ -109,10 +116,12 @@ extern "C" __attribute__((visibility("default"))) int pthread_mutex_trylock(
   return result;
 }
 
+#endif  // FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
+
 namespace flam::transport::fastdds {
 
 void SetFlowControllerBackoff(bool enabled) {
-  if (enabled && !FlowControllerBackoffInterposed()) {
+  if (enabled && kFlowControllerBackoffBuilt && !FlowControllerBackoffInterposed()) {
     spdlog::warn(
         "transport.flow_controller_backoff: this executable's pthread_create() or "
         "pthread_mutex_trylock() is the C library's, so Fast DDS's flow-controller threads still "
@@ -122,8 +131,12 @@ void SetFlowControllerBackoff(bool enabled) {
 }
 
 bool FlowControllerBackoffInterposed() {
+#if !FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
+  return false;
+#else
   return BindsTo("pthread_create", reinterpret_cast<const void*>(&pthread_create)) &&
          BindsTo("pthread_mutex_trylock", reinterpret_cast<const void*>(&pthread_mutex_trylock));
+#endif
 }
 
 std::uint64_t FlowControllerThreadsRecognised() {

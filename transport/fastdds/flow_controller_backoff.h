@@ -12,7 +12,23 @@
 
 #include <cstdint>
 
+// The sanitizers' runtimes intercept pthread_create themselves (clang's with weak definitions in
+// the executable, which these would replace): sanitizer builds leave both calls to them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define FLAM_FLOW_CONTROLLER_BACKOFF_BUILT 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define FLAM_FLOW_CONTROLLER_BACKOFF_BUILT 0
+#endif
+#endif
+#ifndef FLAM_FLOW_CONTROLLER_BACKOFF_BUILT
+#define FLAM_FLOW_CONTROLLER_BACKOFF_BUILT 1
+#endif
+
 namespace flam::transport::fastdds {
+
+// Whether this build defines the two functions (not in a sanitizer build).
+inline constexpr bool kFlowControllerBackoffBuilt = FLAM_FLOW_CONTROLLER_BACKOFF_BUILT != 0;
 
 // How long a flow-controller thread sleeps after finding a lock taken. A writer holds its lock
 // for ~40 us per 150 KB segment; a repair then waits at most a few such sleeps.

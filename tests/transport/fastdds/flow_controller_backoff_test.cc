@@ -27,7 +27,13 @@ namespace {
 
 class FlowControllerBackoffTest : public ::testing::Test {
  protected:
-  void SetUp() override { SetFlowControllerBackoff(true); }
+  void SetUp() override {
+    if (!kFlowControllerBackoffBuilt) {
+      GTEST_SKIP() << "a sanitizer build leaves pthread_create and pthread_mutex_trylock to the "
+                      "sanitizer's runtime";
+    }
+    SetFlowControllerBackoff(true);
+  }
   void TearDown() override { SetFlowControllerBackoff(true); }  // the transport's default
 };
 

@@ -33,15 +33,6 @@ thread_local std::uint64_t thread_backoffs = 0;
 std::atomic<PthreadCreateFn> real_pthread_create{nullptr};
 std::atomic<TrylockFn> real_trylock{nullptr};
 
-template <typename Fn>
-Fn Real(std::atomic<Fn>& cache, const char* name) {
-  Fn fn = cache.load(std::memory_order_acquire);
-  if (fn != nullptr) return fn;
-  fn = reinterpret_cast<Fn>(flam::transport::fastdds::NextDefinition(name));
-  cache.store(fn, std::memory_order_release);
-  return fn;
-}
-
 // Whether a thread about to start runs a Fast DDS flow controller. Only a thread that std::thread
 // starts (its start routine lies in the C++ library) is looked at: its argument is then the C++
 // library's thread state, an object whose first word points into the vtable of its type, and
@@ -88,7 +79,8 @@ extern "C" __attribute__((visibility("default"))) int pthread_create(pthread_t* 
                                                                      const pthread_attr_t* attr,
                                                                      StartRoutine routine,
                                                                      void* arg) noexcept {
-  PthreadCreateFn create = Real(real_pthread_create, "pthread_create");
+  PthreadCreateFn create =
+      flam::transport::fastdds::CachedNextDefinition(real_pthread_create, "pthread_create");
   if (!backoff_enabled.load(std::memory_order_relaxed) || !RunsFlowController(routine, arg)) {
     return create(thread, attr, routine, arg);
   }
@@ -106,7 +98,8 @@ extern "C" __attribute__((visibility("default"))) int pthread_create(pthread_t* 
 // NOLINTNEXTLINE(readability-identifier-naming): the C library's name, on purpose
 extern "C" __attribute__((visibility("default"))) int pthread_mutex_trylock(
     pthread_mutex_t* mutex) noexcept {
-  const int result = Real(real_trylock, "pthread_mutex_trylock")(mutex);
+  const int result =
+      flam::transport::fastdds::CachedNextDefinition(real_trylock, "pthread_mutex_trylock")(mutex);
   if (result == EBUSY && is_flow_controller && backoff_enabled.load(std::memory_order_relaxed)) {
     backoffs.fetch_add(1, std::memory_order_relaxed);
     ++thread_backoffs;

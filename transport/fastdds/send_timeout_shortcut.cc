@@ -19,11 +19,7 @@ std::atomic<bool> shortcut_enabled{false};
 
 // The C library's setsockopt(), found once.
 SetsockoptFn RealSetsockopt() {
-  SetsockoptFn fn = real_setsockopt.load(std::memory_order_acquire);
-  if (fn != nullptr) return fn;
-  fn = reinterpret_cast<SetsockoptFn>(flam::transport::fastdds::NextDefinition("setsockopt"));
-  real_setsockopt.store(fn, std::memory_order_release);
-  return fn;
+  return flam::transport::fastdds::CachedNextDefinition(real_setsockopt, "setsockopt");
 }
 
 // The kernel's own test for a socket timeout it refuses with EDOM.

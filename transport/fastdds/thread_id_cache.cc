@@ -24,11 +24,7 @@ constinit thread_local long cached_tid = 0;
 // The C library's syscall(), found once. Nothing here may use a function-local static: the C++
 // runtime's guard for those waits through syscall(SYS_futex) and would come back here.
 SyscallFn RealSyscall() {
-  SyscallFn fn = real_syscall.load(std::memory_order_acquire);
-  if (fn != nullptr) return fn;
-  fn = reinterpret_cast<SyscallFn>(flam::transport::fastdds::NextDefinition("syscall"));
-  real_syscall.store(fn, std::memory_order_release);
-  return fn;
+  return flam::transport::fastdds::CachedNextDefinition(real_syscall, "syscall");
 }
 
 void ForgetThreadId() { cached_tid = 0; }

@@ -85,12 +85,16 @@ def main(argv):
         else Patch(color=e["color"], alpha=e["opacity"])
         for e in spec["legend"]
     ]
+    # As many columns (at most 4) as the longest label lets fit across the figure: about 7 px per
+    # character at the default font size, plus the line sample and the gap.
+    longest = max((len(e["label"]) for e in spec["legend"]), default=0)
+    ncol = max(1, min(len(handles), 4, int(spec["width"] / (7 * (longest + 6)))))
     if handles:
         fig.legend(
             handles, [e["label"] for e in spec["legend"]], loc="lower center",
-            ncol=min(len(handles), 4), frameon=False,
+            ncol=ncol, frameon=False,
         )
-    legend_rows = (len(handles) + 3) // 4
+    legend_rows = (len(handles) + ncol - 1) // ncol
     fig.tight_layout(rect=(0, min(0.4, 0.05 * legend_rows), 1, 1))
     fig.savefig(argv[2], format="png", dpi=dpi)
     return 0

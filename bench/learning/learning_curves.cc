@@ -81,6 +81,20 @@ double PerStepMean(const common::CsvTable& t, const std::string& column, double 
   return steps > 0 ? sum / steps : std::nan("");
 }
 
+EpisodeMean MeanPerEpisode(const common::CsvTable& t, const std::string& column, double from_step,
+                           double to_step, const std::filesystem::path& source) {
+  const int s = RequireColumn(t, "step", source);
+  const int v = RequireColumn(t, column, source);
+  double sum = 0;
+  int n = 0;
+  for (const auto& row : t.rows) {
+    if (row[s] <= from_step || row[s] > to_step || !std::isfinite(row[v])) continue;
+    sum += row[v];
+    ++n;
+  }
+  return {n > 0 ? sum / n : std::nan(""), n};
+}
+
 SeedBand Aggregate(const std::vector<Curve>& curves) {
   if (curves.empty()) throw std::invalid_argument("Aggregate: no curves");
   std::set<double> common(curves[0].step.begin(), curves[0].step.end());

@@ -37,6 +37,17 @@ double PerStepMean(const std::filesystem::path& train_csv, const std::string& co
 double PerStepMean(const common::CsvTable& train, const std::string& column, double from_step,
                    double to_step, const std::filesystem::path& source = "train.csv");
 
+// Per-episode mean of a train.csv column over the training episodes that ended in (from, to]
+// (e.g. return -> the training return per episode, which averages tens of episodes where an
+// evaluation averages a few). `episodes` is how many had a value; NaN mean when none.
+struct EpisodeMean {
+  double mean = 0;
+  int episodes = 0;
+};
+EpisodeMean MeanPerEpisode(const common::CsvTable& train, const std::string& column,
+                           double from_step, double to_step,
+                           const std::filesystem::path& source = "train.csv");
+
 // Seeds of one method on one task, on the steps every seed was evaluated at.
 struct SeedBand {
   std::vector<double> step;

@@ -31,6 +31,23 @@ json MeanStd(const std::vector<double>& v) {
 
 json NumberOrNull(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
+// A run started but without done.json (stopped, or still running): its seed, last evaluation and
+// the last step it trained to; null when it has not evaluated yet.
+json PartialRun(const Run& r) {
+  if (!fs::exists(r.dir / "eval.csv")) return nullptr;
+  const Curve c = ReadEvalCurve(r.dir / "eval.csv");
+  if (c.step.empty()) return nullptr;
+  json p = {
+      {"seed", r.seed}, {"last_eval_step", c.step.back()}, {"last_eval_return", c.value.back()}};
+  if (fs::exists(r.dir / "train.csv")) {
+    const common::CsvTable t = common::ReadCsv(r.dir / "train.csv");
+    if (const int step = t.Column("step"); step >= 0 && !t.rows.empty()) {
+      p["trained_to_step"] = t.rows.back()[step];
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 std::map<std::string, std::vector<SummaryOptions::Reference>> ParseReferences(
@@ -91,9 +108,13 @@ json SummarizeAndPlot(const SummaryOptions& o) {
       std::vector<Curve> curves;
       std::vector<double> walls, finals, areas;
       std::vector<common::CsvTable> trains;  // each run's train.csv, read once
+      json partial = json::array();          // runs started but not finished: listed, not counted
       for (const uint64_t s : seeds) {
         const Run r{task, m, s, fs::path(out) / task / m.name / ("seed" + std::to_string(s))};
-        if (!fs::exists(r.done())) continue;
+        if (!fs::exists(r.done())) {
+          if (const json p = PartialRun(r); !p.is_null()) partial.push_back(p);
+          continue;
+        }
         curves.push_back(
             SnapToGrid(ReadEvalCurve(r.dir / "eval.csv"), static_cast<double>(eval_freq)));
         if (curves.back().step.empty()) {
@@ -104,6 +125,10 @@ json SummarizeAndPlot(const SummaryOptions& o) {
         walls.push_back(json::parse(std::ifstream(r.done())).at("wall_s").get<double>());
         finals.push_back(curves.back().value.back());
         areas.push_back(NormalisedArea(curves.back()));
+      }
+      if (!partial.empty()) {
+        tj["unfinished_runs"][m.name] = partial;
+        summary["complete"] = false;
       }
       if (curves.empty()) continue;
       const SeedBand band = Aggregate(curves);
@@ -149,6 +174,24 @@ json SummarizeAndPlot(const SummaryOptions& o) {
                              {"to_step", last_to},
                              {"r_s_per_step", MeanStd(rs_last)},
                              {"r_t_per_step", MeanStd(rt_last)}};
+      // The task return per training episode in each interval: tens of episodes per seed, where
+      // an evaluation point averages a few, so it is the steadier measure of progress.
+      json per_interval = json::array();
+      for (size_t i = 0; i + 1 < band.step.size(); ++i) {
+        std::vector<double> means;
+        std::vector<int> episodes;
+        for (const auto& train : trains) {
+          const EpisodeMean e = MeanPerEpisode(train, "return", band.step[i], band.step[i + 1]);
+          means.push_back(e.mean);
+          episodes.push_back(e.episodes);
+        }
+        json ij = MeanStd(means);
+        ij["from_step"] = band.step[i];
+        ij["to_step"] = band.step[i + 1];
+        ij["episodes_per_seed"] = episodes;
+        per_interval.push_back(ij);
+      }
+      mj["training_task_return_per_episode"] = per_interval;
       tj["methods"][m.name] = mj;
       const std::string label =
           m.name == "flam" ? "FLAM" : (m.name == "tdmpc2" ? "TD-MPC2" : "TD-MPC2, " + m.name);

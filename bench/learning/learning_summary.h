@@ -1,7 +1,9 @@
 // flam-bench-learning's summary of the finished runs: OUT/summary.json (per task and method the
 // return at each evaluation step, final return, area under the curve, steps to reach given returns,
-// R_S and R_T per step of the last interval, wall time; FLAM minus TD-MPC2) and OUT/learning.png
-// (mean and min-max band over seeds, published curves, the success bar; below, R_S per step).
+// R_S and R_T per step of the last interval, the task return per training episode of each
+// interval, wall time; FLAM minus TD-MPC2; the unfinished runs, listed apart and not counted) and
+// OUT/learning.png (mean and min-max band over seeds, published curves, the success bar; below,
+// R_S per step).
 #pragma once
 
 #include <cstdint>
@@ -27,7 +29,7 @@ struct SummaryOptions {
     ReferenceBand band;
   };
   std::map<std::string, std::vector<Reference>> references;  // published curves, by task
-  bool complete = true;                                      // every run finished
+  bool complete = true;  // every run finished (false too when a run without done.json is found)
 };
 
 // TASK=LABEL=FILE[#SELECTOR] entries (--reference) read into bands by task (ReadReference).

@@ -2,7 +2,7 @@
 # run by the tests).
 if(TARGET flam_bench_learning)
   flam_test(bench_learning_tests
-    SOURCES learning/learning_curves_test.cc
+    SOURCES learning/learning_curves_test.cc learning/learning_summary_test.cc
     DEPS flam_bench_learning
   )
 endif()

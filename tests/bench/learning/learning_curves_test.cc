@@ -83,6 +83,25 @@ TEST(LearningCurves, PerStepMeanDividesByTheEpisodeLengthsInTheInterval) {
   EXPECT_TRUE(std::isnan(PerStepMean(p, "stab_return", 1000, 2000)));
 }
 
+TEST(LearningCurves, MeanPerEpisodeCountsTheEpisodesThatEndedInTheInterval) {
+  const auto p = TempFile("train_episodes.csv",
+                          "step,episode,return,length,stab_return\n"
+                          "100,0,10,100,50\n300,1,40,200,\n600,2,90,300,150\n");
+  const common::CsvTable t = common::ReadCsv(p);
+  // (0, 600]: the three episodes, whatever their lengths.
+  const EpisodeMean all = MeanPerEpisode(t, "return", 0, 600);
+  EXPECT_DOUBLE_EQ(all.mean, 140.0 / 3);
+  EXPECT_EQ(all.episodes, 3);
+  // The interval is open on the left: the episode ending at 100 is not in (100, 600].
+  EXPECT_EQ(MeanPerEpisode(t, "return", 100, 600).episodes, 2);
+  // An empty cell is no episode; none at all is NaN.
+  const EpisodeMean rs = MeanPerEpisode(t, "stab_return", 0, 600);
+  EXPECT_DOUBLE_EQ(rs.mean, 100);
+  EXPECT_EQ(rs.episodes, 2);
+  EXPECT_TRUE(std::isnan(MeanPerEpisode(t, "return", 600, 1000).mean));
+  EXPECT_THROW(MeanPerEpisode(t, "no_such_column", 0, 600), std::runtime_error);
+}
+
 TEST(LearningCurves, PublishedCurvesReadInEachFormat) {
   // TD-MPC2's results CSV: one curve per seed.
   const auto tdmpc2 = ReadReference(

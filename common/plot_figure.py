@@ -77,8 +77,11 @@ def main(argv):
         ax.grid(True, color="#e1e1e1", linewidth=0.8)
         ax.set_axisbelow(True)
     if spec["title"]:
-        # Wrapped to the figure's width (about 8 px per character at the default size).
-        fig.suptitle(textwrap.fill(spec["title"], width=max(20, int(spec["width"] / 8))))
+        # Wrapped to the figure's width (about 8 px per character at the default size); a
+        # newline in the title starts a line of its own.
+        width = max(20, int(spec["width"] / 8))
+        lines = spec["title"].split("\n")
+        fig.suptitle("\n".join(textwrap.fill(line, width=width) for line in lines))
     handles = [
         Line2D([], [], color=e["color"], linewidth=e["width"] / 2)
         if e["width"] > 0

@@ -83,11 +83,10 @@ json SummarizeAndPlot(const SummaryOptions& o) {
                   {"eval_freq", eval_freq},
                   {"complete", complete}};
   summary["machine"] = {{"cores", std::thread::hardware_concurrency()}};
-  common::Figure fig(2, static_cast<int>(tasks.size()));
+  common::Figure fig(3, static_cast<int>(tasks.size()));
   fig.set_title(
-      "Evaluation return (mean, min-max over seeds); below, R_S per step of the training "
-      "episodes "
-      "(robot tasks)");
+      "Evaluation return (mean, min-max over seeds)\nbelow, per interval, mean over seeds: R_S "
+      "per step (robot tasks),\ntask return per training episode");
   for (size_t ti = 0; ti < tasks.size(); ++ti) {
     const std::string& task = tasks[ti];
     json tj = {{"success_bar", success_bar[task]}, {"methods", json::object()}};
@@ -104,6 +103,10 @@ json SummarizeAndPlot(const SummaryOptions& o) {
     bottom.x_label = "env steps";
     bottom.y_label = "R_S per step (training episodes)";
     bottom.x_range.min = 0;
+    common::Panel& train_panel = fig.panel(2, static_cast<int>(ti));
+    train_panel.x_label = "env steps";
+    train_panel.y_label = "task return per training episode";
+    train_panel.x_range.min = 0;
     for (const auto& m : methods) {
       std::vector<Curve> curves;
       std::vector<double> walls, finals, areas;
@@ -177,6 +180,7 @@ json SummarizeAndPlot(const SummaryOptions& o) {
       // The task return per training episode in each interval: tens of episodes per seed, where
       // an evaluation point averages a few, so it is the steadier measure of progress.
       json per_interval = json::array();
+      std::vector<double> tr_x, tr_y;
       for (size_t i = 0; i + 1 < band.step.size(); ++i) {
         std::vector<double> means;
         std::vector<int> episodes;
@@ -190,6 +194,8 @@ json SummarizeAndPlot(const SummaryOptions& o) {
         ij["to_step"] = band.step[i + 1];
         ij["episodes_per_seed"] = episodes;
         per_interval.push_back(ij);
+        tr_x.push_back(band.step[i + 1]);
+        tr_y.push_back(ij["mean"].is_number() ? ij["mean"].get<double>() : NAN);
       }
       mj["training_task_return_per_episode"] = per_interval;
       tj["methods"][m.name] = mj;
@@ -198,6 +204,7 @@ json SummarizeAndPlot(const SummaryOptions& o) {
       top.series.push_back({.label = label, .x = band.step, .y = band.mean});
       top.bands.push_back({.label = label, .x = band.step, .lo = band.min, .hi = band.max});
       bottom.series.push_back({.label = label, .x = rs_x, .y = rs_y});
+      train_panel.series.push_back({.label = label, .x = tr_x, .y = tr_y});
     }
     bool any_rs = false;
     for (const auto& sr : bottom.series) {
@@ -250,7 +257,8 @@ json SummarizeAndPlot(const SummaryOptions& o) {
   std::ofstream(fs::path(out) / "summary.json") << summary.dump(2) << "\n";
   std::cout << summary.dump(2) << std::endl;
   try {
-    common::SavePng(fig, fs::path(out) / "learning.png", 640 * static_cast<int>(tasks.size()), 900);
+    common::SavePng(fig, fs::path(out) / "learning.png", 640 * static_cast<int>(tasks.size()),
+                    1200);
     spdlog::info("wrote {}/summary.json and {}/learning.png", out, out);
   } catch (const common::PlotUnavailable& e) {
     spdlog::warn("wrote {}/summary.json; {}", out, e.what());

@@ -3,7 +3,7 @@
 // R_S and R_T per step of the last interval, the task return per training episode of each
 // interval, wall time; FLAM minus TD-MPC2; the unfinished runs, listed apart and not counted) and
 // OUT/learning.png (mean and min-max band over seeds, published curves, the success bar; below,
-// R_S per step).
+// R_S per step and the task return per training episode).
 #pragma once
 
 #include <cstdint>

@@ -32,15 +32,26 @@ json MeanStd(const std::vector<double>& v) {
 json NumberOrNull(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 // A run started but without done.json (stopped, or still running): its seed, last evaluation and
-// the last step it trained to; null when it has not evaluated yet.
+// the last step it trained to; null when it has not evaluated yet. Unreadable logs are named in
+// "error" rather than stopping the summary of the finished runs.
 json PartialRun(const Run& r) {
   if (!fs::exists(r.dir / "eval.csv")) return nullptr;
-  const Curve c = ReadEvalCurve(r.dir / "eval.csv");
+  Curve c;
+  try {
+    c = ReadEvalCurve(r.dir / "eval.csv");
+  } catch (const std::exception& e) {
+    return {{"seed", r.seed}, {"error", e.what()}};
+  }
   if (c.step.empty()) return nullptr;
   json p = {
       {"seed", r.seed}, {"last_eval_step", c.step.back()}, {"last_eval_return", c.value.back()}};
   if (fs::exists(r.dir / "train.csv")) {
-    const common::CsvTable t = common::ReadCsv(r.dir / "train.csv");
+    common::CsvTable t;
+    try {
+      t = common::ReadCsv(r.dir / "train.csv");
+    } catch (const std::exception& e) {
+      p["error"] = e.what();
+    }
     if (const int step = t.Column("step"); step >= 0 && !t.rows.empty()) {
       p["trained_to_step"] = t.rows.back()[step];
     }

@@ -17,7 +17,8 @@ void Write(const fs::path& p, const std::string& text) {
 }
 
 // Seed 1 finished (done.json), seed 2 stopped at 2000 steps: the summary counts seed 1 only,
-// lists seed 2 as unfinished and says the set is not complete.
+// lists seed 2 (and seed 3, whose log is unreadable) as unfinished and says the set is not
+// complete.
 TEST(LearningSummary, AStoppedRunIsListedApartAndTheTrainingReturnIsPerInterval) {
   const fs::path out = fs::temp_directory_path() / ("summary_" + std::to_string(getpid()));
   fs::remove_all(out);
@@ -31,9 +32,11 @@ TEST(LearningSummary, AStoppedRunIsListedApartAndTheTrainingReturnIsPerInterval)
   Write(runs / "seed1" / "done.json", R"({"wall_s": 12.5})");
   Write(runs / "seed2" / "eval.csv", eval_header + "0,0,25,1000,3,0\n1000,1,150,1000,3,1\n");
   Write(runs / "seed2" / "train.csv", "step,episode,return,length,stab_return\n1700,3,90,500,\n");
+  // Seed 3's log is broken: named in the summary, the others still summarised.
+  Write(runs / "seed3" / "eval.csv", "episode,mean_length\n0,1000\n");
 
   const nlohmann::json s = SummarizeAndPlot({.tasks = {"dmc-cartpole-swingup-v0"},
-                                             .seeds = {1, 2},
+                                             .seeds = {1, 2, 3},
                                              .methods = ParseMethods("tdmpc2", {}),
                                              .eval_freq = 1000,
                                              .out = out.string(),
@@ -52,7 +55,10 @@ TEST(LearningSummary, AStoppedRunIsListedApartAndTheTrainingReturnIsPerInterval)
   EXPECT_DOUBLE_EQ(per[1]["to_step"].get<double>(), 2000);
   EXPECT_EQ(per[1]["episodes_per_seed"][0].get<int>(), 2);
   const auto& unfinished = task["unfinished_runs"]["tdmpc2"];
-  ASSERT_EQ(unfinished.size(), 1u);
+  ASSERT_EQ(unfinished.size(), 2u);
+  EXPECT_EQ(unfinished[1]["seed"].get<int>(), 3);
+  EXPECT_NE(unfinished[1]["error"].get<std::string>().find("seed3/eval.csv: no column"),
+            std::string::npos);
   EXPECT_EQ(unfinished[0]["seed"].get<int>(), 2);
   EXPECT_DOUBLE_EQ(unfinished[0]["last_eval_step"].get<double>(), 1000);
   EXPECT_DOUBLE_EQ(unfinished[0]["last_eval_return"].get<double>(), 150);

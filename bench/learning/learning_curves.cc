@@ -22,6 +22,26 @@ int RequireColumn(const common::CsvTable& t, const std::string& name,
   return c;
 }
 
+// A train.csv column summed over the episodes that ended in (from, to] and have a value, with
+// their count and, when `length` is a column index, their summed lengths.
+struct IntervalSums {
+  double sum = 0, steps = 0;
+  int episodes = 0;
+};
+IntervalSums SumInterval(const common::CsvTable& t, const std::string& column, int length,
+                         double from_step, double to_step, const std::filesystem::path& source) {
+  const int s = RequireColumn(t, "step", source);
+  const int v = RequireColumn(t, column, source);
+  IntervalSums out;
+  for (const auto& row : t.rows) {
+    if (row[s] <= from_step || row[s] > to_step || !std::isfinite(row[v])) continue;
+    out.sum += row[v];
+    if (length >= 0) out.steps += row[length];
+    ++out.episodes;
+  }
+  return out;
+}
+
 }  // namespace
 
 Curve ReadEvalCurve(const std::filesystem::path& eval_csv) {
@@ -69,30 +89,15 @@ double PerStepMean(const std::filesystem::path& train_csv, const std::string& co
 
 double PerStepMean(const common::CsvTable& t, const std::string& column, double from_step,
                    double to_step, const std::filesystem::path& source) {
-  const int s = RequireColumn(t, "step", source);
-  const int len = RequireColumn(t, "length", source);
-  const int v = RequireColumn(t, column, source);
-  double sum = 0, steps = 0;
-  for (const auto& row : t.rows) {
-    if (row[s] <= from_step || row[s] > to_step || !std::isfinite(row[v])) continue;
-    sum += row[v];
-    steps += row[len];
-  }
-  return steps > 0 ? sum / steps : std::nan("");
+  const IntervalSums i =
+      SumInterval(t, column, RequireColumn(t, "length", source), from_step, to_step, source);
+  return i.steps > 0 ? i.sum / i.steps : std::nan("");
 }
 
 EpisodeMean MeanPerEpisode(const common::CsvTable& t, const std::string& column, double from_step,
                            double to_step, const std::filesystem::path& source) {
-  const int s = RequireColumn(t, "step", source);
-  const int v = RequireColumn(t, column, source);
-  double sum = 0;
-  int n = 0;
-  for (const auto& row : t.rows) {
-    if (row[s] <= from_step || row[s] > to_step || !std::isfinite(row[v])) continue;
-    sum += row[v];
-    ++n;
-  }
-  return {n > 0 ? sum / n : std::nan(""), n};
+  const IntervalSums i = SumInterval(t, column, -1, from_step, to_step, source);
+  return {i.episodes > 0 ? i.sum / i.episodes : std::nan(""), i.episodes};
 }
 
 SeedBand Aggregate(const std::vector<Curve>& curves) {

@@ -165,19 +165,34 @@ json SummarizeAndPlot(const SummaryOptions& o) {
         to_reach[fmt::format("{:g}", thr)] = per_seed;
       }
       mj["steps_to_reach"] = to_reach;
-      // R_S and R_T per step of the training episodes, per evaluation interval, mean over seeds.
-      std::vector<double> rs_x, rs_y;
+      // Per evaluation interval, mean over seeds: R_S per step of the training episodes, and the
+      // task return per training episode (tens of episodes per seed, where an evaluation point
+      // averages a few, so it is the steadier measure of progress).
+      std::vector<double> interval_end, rs_y, tr_y;
+      json per_interval = json::array();
       double last_from = 0, last_to = 0;
       for (size_t i = 0; i + 1 < band.step.size(); ++i) {
+        const double from = band.step[i], to = band.step[i + 1];
         double sum = 0;
         int n = 0;
+        std::vector<double> means;
+        std::vector<int> episodes;
         for (const auto& train : trains) {
-          const double v = PerStepMean(train, "stab_return", band.step[i], band.step[i + 1]);
+          const double v = PerStepMean(train, "stab_return", from, to);
           if (std::isfinite(v)) sum += v, ++n;
+          const EpisodeMean e = MeanPerEpisode(train, "return", from, to);
+          means.push_back(e.mean);
+          episodes.push_back(e.episodes);
         }
-        rs_x.push_back(band.step[i + 1]);
+        interval_end.push_back(to);
         rs_y.push_back(n > 0 ? sum / n : NAN);
-        last_from = band.step[i], last_to = band.step[i + 1];
+        json ij = MeanStd(means);
+        ij["from_step"] = from;
+        ij["to_step"] = to;
+        ij["episodes_per_seed"] = episodes;
+        tr_y.push_back(ij["mean"].get<double>());
+        per_interval.push_back(ij);
+        last_from = from, last_to = to;
       }
       std::vector<double> rs_last, rt_last;
       for (const auto& train : trains) {
@@ -188,34 +203,14 @@ json SummarizeAndPlot(const SummaryOptions& o) {
                              {"to_step", last_to},
                              {"r_s_per_step", MeanStd(rs_last)},
                              {"r_t_per_step", MeanStd(rt_last)}};
-      // The task return per training episode in each interval: tens of episodes per seed, where
-      // an evaluation point averages a few, so it is the steadier measure of progress.
-      json per_interval = json::array();
-      std::vector<double> tr_x, tr_y;
-      for (size_t i = 0; i + 1 < band.step.size(); ++i) {
-        std::vector<double> means;
-        std::vector<int> episodes;
-        for (const auto& train : trains) {
-          const EpisodeMean e = MeanPerEpisode(train, "return", band.step[i], band.step[i + 1]);
-          means.push_back(e.mean);
-          episodes.push_back(e.episodes);
-        }
-        json ij = MeanStd(means);
-        ij["from_step"] = band.step[i];
-        ij["to_step"] = band.step[i + 1];
-        ij["episodes_per_seed"] = episodes;
-        per_interval.push_back(ij);
-        tr_x.push_back(band.step[i + 1]);
-        tr_y.push_back(ij["mean"].is_number() ? ij["mean"].get<double>() : NAN);
-      }
       mj["training_task_return_per_episode"] = per_interval;
       tj["methods"][m.name] = mj;
       const std::string label =
           m.name == "flam" ? "FLAM" : (m.name == "tdmpc2" ? "TD-MPC2" : "TD-MPC2, " + m.name);
       top.series.push_back({.label = label, .x = band.step, .y = band.mean});
       top.bands.push_back({.label = label, .x = band.step, .lo = band.min, .hi = band.max});
-      bottom.series.push_back({.label = label, .x = rs_x, .y = rs_y});
-      train_panel.series.push_back({.label = label, .x = tr_x, .y = tr_y});
+      bottom.series.push_back({.label = label, .x = interval_end, .y = rs_y});
+      train_panel.series.push_back({.label = label, .x = interval_end, .y = tr_y});
     }
     bool any_rs = false;
     for (const auto& sr : bottom.series) {

@@ -28,13 +28,10 @@ function(flam_executable name)
   flam_sanitizer_defaults(${name})
 endfunction()
 
-# flam_test(<name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s] [COST s]): one gtest binary,
-# registered with ctest test by test. Tests run from the build dir with FLAM_BIN_DIR and
-# FLAM_SHARED_DIR set. COST (about the seconds each test takes) makes `ctest -j` start the binary's
-# tests first in a fresh build directory, which has no timings yet, so the long ones do not queue at
-# the end.
+# flam_test(<name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s]): one gtest binary, registered
+# with ctest test by test. Tests run from the build dir with FLAM_BIN_DIR and FLAM_SHARED_DIR set.
 function(flam_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
@@ -43,14 +40,10 @@ function(flam_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  set(cost)
-  if(ARG_COST)
-    set(cost COST ${ARG_COST})
-  endif()
   # A sanitized build's runtime options are linked in (cmake/sanitizer_options.cc), not set here.
   set(env "FLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;FLAM_SHARED_DIR=${FLAM_SHARED_DIR}")
   include(GoogleTest)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} ${cost} LABELS "${ARG_LABELS}" ENVIRONMENT "${env}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ENVIRONMENT "${env}")
 endfunction()

@@ -23,8 +23,7 @@ if(TARGET flam_learner_apps)
     SOURCES learning_test.cc
     DEPS flam_learner_apps
     LABELS slow
-    TIMEOUT 1200
-    COST 400)
+    TIMEOUT 1200)
   target_compile_definitions(learner_learning_tests PRIVATE FLAM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

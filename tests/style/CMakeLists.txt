@@ -14,8 +14,7 @@ endif()
 if(FLAM_CLANG_TIDY)
   add_test(NAME style.clang_tidy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_style.sh tidy ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-  set_tests_properties(style.clang_tidy PROPERTIES LABELS "style;slow" TIMEOUT 1800
-                       COST 700)
+  set_tests_properties(style.clang_tidy PROPERTIES LABELS "style;slow" TIMEOUT 1800)
 else()
   message(WARNING "clang-tidy not found: the tidy gate is not registered (deploy/install-deps.sh installs it)")
 endif()

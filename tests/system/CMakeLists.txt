@@ -38,6 +38,5 @@ flam_test(system_tests
     two_hosts_test.cc
   DEPS flam_system_test_support flam_checkpoint_store flam_common
   LABELS system
-  TIMEOUT 400
-  COST 60)
+  TIMEOUT 400)
 add_dependencies(system_tests ${FLAM_SYSTEM_TEST_EXES})
